@@ -1,0 +1,1 @@
+"""The vessel: parameters, kinetics, thrusters, wind loads and footprint of milliAmpere."""
