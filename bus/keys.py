@@ -1,0 +1,63 @@
+"""Key expressions of the bus (CONTRACT.md). The vessel id is a path segment, so a fleet is more keys,
+not more code; `ferry/*/nav` subscribes to every vessel's navigation."""
+
+from __future__ import annotations
+
+import re
+
+ROOT = "ferry"
+TRAFFIC = f"{ROOT}/world/traffic"
+WIND = f"{ROOT}/world/wind"
+CLOCK = f"{ROOT}/sim/clock"
+CLOCK_ACK = f"{ROOT}/sim/clock/ack"
+SIM_CONTROL = f"{ROOT}/sim/control"
+"""Queryable: time scale, wind and reset requests to the simulator (our addition to CONTRACT.md)."""
+
+_VESSEL_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
+
+
+def check_vessel_id(vessel: str) -> str:
+    """A vessel id is one key segment: letters, digits, '_' or '-', at most 64 characters."""
+    if not _VESSEL_ID.match(vessel):
+        raise ValueError(f"Vessel id {vessel!r} must be 1-64 letters, digits, '_' or '-'.")
+    return vessel
+
+
+def _vessel_key(vessel: str, leaf: str) -> str:
+    return f"{ROOT}/{check_vessel_id(vessel)}/{leaf}"
+
+
+def nav(vessel: str) -> str:
+    return _vessel_key(vessel, "nav")
+
+
+def actuators_cmd(vessel: str) -> str:
+    return _vessel_key(vessel, "actuators/cmd")
+
+
+def actuators_state(vessel: str) -> str:
+    return _vessel_key(vessel, "actuators/state")
+
+
+def lidar(vessel: str) -> str:
+    return _vessel_key(vessel, "lidar")
+
+
+def reference(vessel: str) -> str:
+    return _vessel_key(vessel, "reference")
+
+
+def mission(vessel: str) -> str:
+    return _vessel_key(vessel, "mission")
+
+
+def event(vessel: str) -> str:
+    return _vessel_key(vessel, "event")
+
+
+def vessel_of(key: str) -> str:
+    """The vessel id in a per-vessel key such as 'ferry/milliampere/nav'."""
+    parts = key.split("/")
+    if len(parts) < 3 or parts[0] != ROOT or parts[1] in ("world", "sim"):
+        raise ValueError(f"Key {key!r} names no vessel.")
+    return parts[1]

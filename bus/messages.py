@@ -1,0 +1,125 @@
+"""Message schemas of the bus, JSON with SI units: metres, seconds, radians, newtons; NED frame,
+headings clockwise from north. Every model refuses unknown fields and non-finite numbers, so a
+malformed message is rejected whole at decoding (`bus.session`) and never reaches a consumer.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class Message(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+
+Time = Annotated[float, Field(ge=0.0, description="bus clock time, s")]
+TimeScale = Union[Annotated[float, Field(gt=0.0)], Literal["max"]]
+
+
+class Nav(Message):
+    """Navigation solution, as a GNSS/INS would give it (sim: the true state plus seeded noise)."""
+
+    t: Time
+    north: float = Field(description="m, NED")
+    east: float = Field(description="m, NED")
+    psi: float = Field(description="heading, rad, clockwise from north, in (-pi, pi]")
+    u: float = Field(description="surge velocity, m/s")
+    v: float = Field(description="sway velocity, m/s")
+    r: float = Field(description="yaw rate, rad/s")
+    valid: bool = Field(True, description="false when the receiver has no fix")
+
+
+class ThrusterCommand(Message):
+    force: float = Field(ge=0.0, description="commanded force along the azimuth, N")
+    azimuth: float = Field(description="commanded azimuth, rad, 0 = thrust forward")
+
+
+class ActuatorCmd(Message):
+    """What the vessel should do now; it holds the last valid command (zero-order hold)."""
+
+    t: Time
+    thrusters: tuple[ThrusterCommand, ThrusterCommand] = Field(description="fore, aft")
+    source: str = Field("control", max_length=64, description="who commands: control, manual, ...")
+
+
+class ThrusterState(Message):
+    force: float = Field(description="delivered force, N")
+    azimuth: float = Field(description="actual azimuth, rad")
+    rpm: float = Field(description="propeller speed, rpm")
+
+
+class ActuatorState(Message):
+    t: Time
+    thrusters: tuple[ThrusterState, ThrusterState] = Field(description="fore, aft")
+
+
+class Clock(Message):
+    t: Time
+    time_scale: TimeScale
+    running: bool
+
+
+class ClockAck(Message):
+    """A lockstep participant has acted for every instant up to `t`; it is next due at t + period.
+    `leave` withdraws it from the lockstep."""
+
+    participant: str = Field(min_length=1, max_length=64)
+    t: float
+    period: float = Field(gt=0.0, description="s")
+    leave: bool = False
+
+
+class Wind(Message):
+    t: Time
+    speed: float = Field(ge=0.0, description="mean speed, m/s")
+    from_angle: float = Field(description="direction it blows from, rad, clockwise from north")
+    gust_std: float = Field(0.0, ge=0.0, description="gust standard deviation, m/s")
+    north: float = Field(0.0, description="instantaneous air velocity north (towards), m/s")
+    east: float = Field(0.0, description="instantaneous air velocity east (towards), m/s")
+
+
+class Event(Message):
+    t: Time
+    level: Literal["info", "warning", "error"]
+    source: str = Field(max_length=64)
+    message: str = Field(max_length=500)
+
+
+# ---- simulator control requests (queryable bus.keys.SIM_CONTROL)
+
+class SetTimeScale(Message):
+    op: Literal["time_scale"] = "time_scale"
+    scale: TimeScale
+
+
+class SetWind(Message):
+    op: Literal["wind"] = "wind"
+    speed: float = Field(ge=0.0, le=40.0)
+    from_angle: float
+    gust_std: float = Field(0.0, ge=0.0, le=20.0)
+
+
+class ResetVessel(Message):
+    op: Literal["reset"] = "reset"
+    vessel: str
+    north: float
+    east: float
+    psi: float
+
+
+class GetClock(Message):
+    op: Literal["clock"] = "clock"
+
+
+class SimRequest(Message):
+    request: Annotated[Union[SetTimeScale, SetWind, ResetVessel, GetClock], Field(discriminator="op")]
+
+
+class SimReply(Message):
+    ok: bool
+    error: str | None = None
+    clock: Clock | None = None
+    wind: Wind | None = None
+    vessels: tuple[str, ...] = ()

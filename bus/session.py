@@ -1,0 +1,153 @@
+"""The Zenoh session: configuration, typed publish/subscribe and request/reply.
+
+Peer mode on loopback with multicast scouting off is the embedded default (CONTRACT.md: Zenoh on
+tcp/127.0.0.1:7447); a deployment with a router sets `mode="client"` and `connect` to the router.
+A subscriber decodes every sample into its message type; a sample that does not decode (malformed
+JSON, NaN, unknown fields, wrong types) is logged, counted and dropped, and the callback never sees it.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import threading
+from dataclasses import dataclass
+from typing import Callable, Literal, TypeVar
+
+import zenoh
+from pydantic import BaseModel, ValidationError
+
+log = logging.getLogger(__name__)
+
+M = TypeVar("M", bound=BaseModel)
+
+DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
+
+
+@dataclass(frozen=True)
+class BusConfig:
+    mode: Literal["peer", "client"] = "peer"
+    listen: tuple[str, ...] = (DEFAULT_ENDPOINT,)
+    connect: tuple[str, ...] = ()
+    multicast_scouting: bool = False
+
+    @classmethod
+    def from_env(cls) -> "BusConfig":
+        """FERRY_ZENOH_MODE, FERRY_ZENOH_LISTEN and FERRY_ZENOH_CONNECT (comma-separated endpoints)."""
+
+        def endpoints(name: str, default: tuple[str, ...]) -> tuple[str, ...]:
+            value = os.environ.get(name)
+            return default if value is None else tuple(e for e in value.split(",") if e)
+
+        mode = os.environ.get("FERRY_ZENOH_MODE", "peer")
+        if mode not in ("peer", "client"):
+            raise ValueError(f"FERRY_ZENOH_MODE must be 'peer' or 'client', not {mode!r}.")
+        listen_default = (DEFAULT_ENDPOINT,) if mode == "peer" else ()
+        return cls(mode=mode, listen=endpoints("FERRY_ZENOH_LISTEN", listen_default),
+                   connect=endpoints("FERRY_ZENOH_CONNECT", ()))
+
+    def to_zenoh(self) -> zenoh.Config:
+        config = zenoh.Config()
+        config.insert_json5("mode", json.dumps(self.mode))
+        config.insert_json5("listen/endpoints", json.dumps(list(self.listen)))
+        config.insert_json5("connect/endpoints", json.dumps(list(self.connect)))
+        config.insert_json5("scouting/multicast/enabled", json.dumps(self.multicast_scouting))
+        return config
+
+
+def decode(payload: bytes, message_type: type[M]) -> M:
+    """Parse one payload; raises ValueError (pydantic's ValidationError is one) if it is not valid."""
+    return message_type.model_validate_json(payload)
+
+
+class Bus:
+    """One Zenoh session shared by every component of a process."""
+
+    def __init__(self, config: BusConfig = BusConfig()):
+        self.config = config
+        self._session = zenoh.open(config.to_zenoh())
+        self._publishers: dict[str, zenoh.Publisher] = {}
+        self._lock = threading.Lock()
+        self._handles: list = []
+        self.dropped = 0
+        """Samples rejected at decoding since the session opened."""
+
+    def publish(self, key: str, message: BaseModel) -> None:
+        with self._lock:
+            publisher = self._publishers.get(key)
+            if publisher is None:
+                publisher = self._publishers[key] = self._session.declare_publisher(key)
+        publisher.put(message.model_dump_json())
+
+    def subscribe(self, key: str, message_type: type[M], callback: Callable[[str, M], None]) -> None:
+        """Call `callback(key, message)` for every valid sample on `key` (wildcards allowed)."""
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            key_str = str(sample.key_expr)
+            try:
+                message = decode(sample.payload.to_bytes(), message_type)
+            except ValueError as error:
+                self._drop(key_str, message_type, error)
+                return
+            try:
+                callback(key_str, message)
+            except Exception:  # a consumer's bug must not kill the session's thread
+                log.exception("Handler for %s failed", key_str)
+
+        self._handles.append(self._session.declare_subscriber(key, on_sample))
+
+    def serve(self, key: str, request_type: type[BaseModel], handler: Callable[[BaseModel], BaseModel],
+              error_reply: Callable[[str], BaseModel]) -> None:
+        """Answer queries on `key`: a valid request gets `handler(request)`, another `error_reply(sentence)`."""
+
+        def on_query(query: zenoh.Query) -> None:
+            payload = query.payload.to_bytes() if query.payload is not None else b""
+            try:
+                request = decode(payload, request_type)
+            except ValueError as error:
+                self._drop(key, request_type, error)
+                reply = error_reply(f"Malformed {request_type.__name__}: {_first_error(error)}.")
+            else:
+                try:
+                    reply = handler(request)
+                except Exception as error:
+                    log.exception("Handler for %s failed", key)
+                    reply = error_reply(f"{type(error).__name__}: {error}")
+            query.reply(key, reply.model_dump_json())
+
+        self._handles.append(self._session.declare_queryable(key, on_query))
+
+    def request(self, key: str, message: BaseModel, reply_type: type[M], timeout_s: float = 2.0) -> M:
+        """Send one query and return the first valid reply; TimeoutError if none arrives in time."""
+        for reply in self._session.get(key, payload=message.model_dump_json(), timeout=timeout_s):
+            if reply.ok is not None:
+                try:
+                    return decode(reply.ok.payload.to_bytes(), reply_type)
+                except ValueError as error:
+                    self._drop(key, reply_type, error)
+        raise TimeoutError(f"No reply on {key} within {timeout_s:g} s.")
+
+    def close(self) -> None:
+        for handle in self._handles:
+            handle.undeclare()
+        self._handles.clear()
+        self._session.close()
+
+    def __enter__(self) -> "Bus":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def _drop(self, key: str, message_type: type, error: ValueError) -> None:
+        self.dropped += 1
+        log.warning("Dropped a malformed %s on %s: %s", message_type.__name__, key, _first_error(error))
+
+
+def _first_error(error: ValueError) -> str:
+    if isinstance(error, ValidationError):
+        first = error.errors()[0]
+        where = ".".join(str(part) for part in first["loc"]) or "message"
+        return f"{where}: {first['msg']}"
+    return str(error)

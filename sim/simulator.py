@@ -1,0 +1,180 @@
+"""The world as a vessel would present it: it listens for actuator commands and publishes
+navigation, actuator state and the clock on the bus, exactly as the real milliAmpere would.
+
+One thread owns all state: it paces the clock, answers control requests (time scale, wind, reset)
+between steps, applies the latest valid command per vessel (zero-order hold, as the thrusters
+do) and integrates every vessel one fixed RK4 step. Other threads only hand it messages, so a run
+is deterministic for a seed.
+"""
+
+from __future__ import annotations
+
+import logging
+import queue
+import threading
+from concurrent.futures import Future
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bus import keys
+from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, GetClock, ResetVessel, SetTimeScale,
+                          SetWind, SimReply, SimRequest, ThrusterState, TimeScale, Wind)
+from bus.session import Bus
+from sim.clock import Lockstep, Pacer
+from sim.config import MAX_TIME_SCALE, WIND_PERIOD_S, SimConfig
+from sim.navigation import measure
+from sim.plant import Plant, SimState, ThrusterCmd
+from sim.wind import WindField, WindSettings
+
+log = logging.getLogger(__name__)
+
+REQUEST_TIMEOUT_S = 2.0
+
+
+@dataclass
+class SimVessel:
+    state: SimState
+    cmd: ThrusterCmd = field(default_factory=ThrusterCmd)
+
+
+class Simulator:
+    def __init__(self, vessels: dict[str, SimState], bus: Bus | None = None, config: SimConfig = SimConfig(),
+                 wind: WindSettings = WindSettings(), time_scale: TimeScale = 1.0):
+        for vessel in vessels:
+            keys.check_vessel_id(vessel)
+        self.config = config
+        self.bus = bus
+        self.t = 0.0
+        self.vessels = {vid: SimVessel(state) for vid, state in vessels.items()}
+        self.pacer = Pacer(time_scale)
+        self.lockstep = Lockstep()
+        # Independent streams, so adding noise to navigation does not change the gusts.
+        wind_rng, self._nav_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(2))
+        self.wind = WindField(wind, wind_rng)
+        self.wind_ne = np.zeros(2)
+        self._plant = Plant()
+        self._steps = 0
+        self._output_every = max(1, round(config.output_period_s / config.step_s))
+        self._wind_every = max(1, round(WIND_PERIOD_S / config.step_s))
+        self._requests: queue.SimpleQueue[tuple[SimRequest, Future]] = queue.SimpleQueue()
+        self._thread: threading.Thread | None = None
+        self._stop = threading.Event()
+        if bus is not None:
+            for vid in self.vessels:
+                bus.subscribe(keys.actuators_cmd(vid), ActuatorCmd, self._on_command)
+            bus.subscribe(keys.CLOCK_ACK, ClockAck, lambda _key, ack: self.lockstep.ack(ack))
+            bus.serve(keys.SIM_CONTROL, SimRequest, self.submit, lambda sentence: SimReply(ok=False, error=sentence))
+
+    # ---- inputs from other threads
+
+    def _on_command(self, key: str, cmd: ActuatorCmd) -> None:
+        self.vessels[keys.vessel_of(key)].cmd = ThrusterCmd(
+            force=tuple(th.force for th in cmd.thrusters), azimuth=tuple(th.azimuth for th in cmd.thrusters))
+
+    def submit(self, request: SimRequest) -> SimReply:
+        """Carry out a control request between two steps and return its reply (thread-safe)."""
+        if self._thread is None or threading.current_thread() is self._thread:
+            return self._handle(request.request)
+        future: Future = Future()
+        self._requests.put((request, future))
+        return future.result(timeout=REQUEST_TIMEOUT_S)
+
+    # ---- the loop
+
+    @property
+    def running(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+    def start(self) -> None:
+        self._stop.clear()
+        self._thread = threading.Thread(target=self._run, name="simulator", daemon=True)
+        self._thread.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5.0)
+        self._thread = None
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            sleep_s = self.pacer.sleep_time(self.t)
+            if sleep_s > 0.0:
+                self._stop.wait(min(sleep_s, 0.05))
+                self._service()
+                continue
+            self._service()
+            self.step()
+
+    def run_for(self, duration_s: float) -> None:
+        """Advance `duration_s` of sim time in the caller's thread, as fast as possible (tests, bench)."""
+        for _ in range(round(duration_s / self.config.step_s)):
+            self.step()
+
+    def step(self) -> None:
+        """Publish the outputs due at t, let lockstep participants act, then integrate to t + dt."""
+        if self._steps % self._output_every == 0:
+            self._publish_outputs()
+        if self.pacer.time_scale == "max" and self.bus is not None:
+            self.lockstep.wait(self.t, self._service)
+        dt = self.config.step_s
+        self.wind_ne = self.wind.step(dt)
+        for vessel in self.vessels.values():
+            vessel.state = self._plant.step(vessel.state, vessel.cmd, self.wind_ne, dt)
+        self._steps += 1
+        self.t = self._steps * dt
+
+    def _service(self) -> None:
+        while True:
+            try:
+                request, future = self._requests.get_nowait()
+            except queue.Empty:
+                return
+            future.set_result(self._handle(request.request))
+
+    # ---- control requests (sim thread only)
+
+    def _handle(self, request) -> SimReply:
+        if isinstance(request, SetTimeScale):
+            if request.scale != "max" and request.scale > MAX_TIME_SCALE:
+                return self._reply(f"Time scale must be at most {MAX_TIME_SCALE:g}, or 'max'.")
+            self.pacer.set_scale(request.scale)
+        elif isinstance(request, SetWind):
+            self.wind.settings = WindSettings(request.speed, request.from_angle, request.gust_std)
+        elif isinstance(request, ResetVessel):
+            vessel = self.vessels.get(request.vessel)
+            if vessel is None:
+                return self._reply(f"Unknown vessel {request.vessel!r}; known: {', '.join(self.vessels)}.")
+            vessel.state = SimState(eta=np.array([request.north, request.east, request.psi]))
+            vessel.cmd = ThrusterCmd()
+        else:
+            assert isinstance(request, GetClock)
+        return self._reply()
+
+    def _reply(self, error: str | None = None) -> SimReply:
+        return SimReply(ok=error is None, error=error, clock=self.clock(), wind=self.wind_message(),
+                        vessels=tuple(self.vessels))
+
+    # ---- outputs
+
+    def clock(self) -> Clock:
+        return Clock(t=self.t, time_scale=self.pacer.time_scale, running=self.running)
+
+    def wind_message(self) -> Wind:
+        s = self.wind.settings
+        return Wind(t=self.t, speed=s.speed, from_angle=s.from_angle, gust_std=s.gust_std,
+                    north=self.wind_ne[0], east=self.wind_ne[1])
+
+    def _publish_outputs(self) -> None:
+        if self.bus is None:
+            return
+        for vid, vessel in self.vessels.items():
+            state = vessel.state
+            self.bus.publish(keys.nav(vid), measure(self.t, state, self.config.gnss_noise, self._nav_rng))
+            self.bus.publish(keys.actuators_state(vid), ActuatorState(t=self.t, thrusters=tuple(
+                ThrusterState(force=f, azimuth=a, rpm=n)
+                for f, a, n in zip(state.thrust, state.azimuth, state.rpm))))
+        self.bus.publish(keys.CLOCK, self.clock())
+        if self._steps % self._wind_every == 0:
+            self.bus.publish(keys.WIND, self.wind_message())
