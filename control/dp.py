@@ -1,0 +1,71 @@
+"""Trajectory-tracking DP controller: PID on the pose error plus model feed-forward, Paper E §3.4.
+
+    tau_c  = tau_ff + tau_fb                                                  eq. (9)
+    tau_ff = M nu_dot_d + D(nu_d) nu_d          (no Coriolis term)            eq. (10)
+    tau_fb = -R(psi)^T (K_p eta~ + K_i int eta~ dt + K_d d/dt eta~),
+             eta~ = eta - eta_d, heading error wrapped to (-pi, pi]           eq. (11)
+
+The derivative acts on the body-frame velocity error, from the measured velocity instead of a
+differentiated pose: R(psi)^T d/dt eta~ = nu - R(psi)^T R(psi_d) nu_d. With equal surge and sway
+gains R(psi) commutes with K_p and K_d, so K_d (nu - R^T R_d nu_d) is eq. (11)'s derivative term
+exactly. The integral is of the NED error, as in eq. (11), so a steady wind's share is not rotated
+away when the heading changes; each element of K_i int eta~ is held within the anti-windup limit.
+
+Feed-forward uses the identified M and D(nu) of vessel.kinetics (thesis eqs. 2.4, 2.7-2.8) rather
+than Paper E's diagonalised planning copies (eqs. A.6, A.8): one model in the repository, and the
+coupling the paper lists as missing (Paper E §5) comes for free.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from control.angles import wrap_angle
+from control.config import LOOP_PERIOD_S, PAPER_E_GAINS, DPGains
+from vessel.kinetics import damping, mass_matrix, rotation
+from vessel.params import PARAMS, VesselParams
+
+
+@dataclass(frozen=True)
+class Setpoint:
+    """The reference at one instant: pose eta_d (NED, rad), body velocity nu_d and its derivative."""
+
+    eta: np.ndarray
+    nu: np.ndarray
+    nu_dot: np.ndarray
+
+    @classmethod
+    def hold(cls, eta) -> "Setpoint":
+        """Station keeping: stay at pose `eta`."""
+        return cls(eta=np.asarray(eta, dtype=float), nu=np.zeros(3), nu_dot=np.zeros(3))
+
+
+class DPController:
+    """Paper E's DP controller; it keeps the integral of the pose error between calls."""
+
+    def __init__(self, gains: DPGains = PAPER_E_GAINS, p: VesselParams = PARAMS):
+        self.kp, self.ki, self.kd = (np.asarray(k) for k in (gains.kp, gains.ki, gains.kd))
+        self.integral_limit = np.asarray(gains.integral_limit)
+        self.M = mass_matrix(p)
+        self.p = p
+        self.integral = np.zeros(3)
+        """int eta~ dt, NED (m s, m s, rad s)."""
+
+    def reset(self) -> None:
+        self.integral = np.zeros(3)
+
+    def calc_tau_from_tracking_error(self, eta, nu, setpoint: Setpoint, dt: float = LOOP_PERIOD_S) -> np.ndarray:
+        """tau_c = tau_ff + tau_fb, eqs. (9)-(11), for measured pose eta and body velocity nu; advances
+        the integral by dt."""
+        eta_error = np.asarray(eta, dtype=float) - setpoint.eta
+        eta_error[2] = wrap_angle(eta_error[2])
+        R_T = rotation(eta[2]).T
+        nu_error = np.asarray(nu, dtype=float) - R_T @ rotation(setpoint.eta[2]) @ setpoint.nu
+        self.integral = self.integral + eta_error * dt
+        # Anti-windup: the integral is held where its contribution reaches the limit, so it unwinds at once.
+        self.integral = np.clip(self.integral, -self.integral_limit / self.ki, self.integral_limit / self.ki)
+        tau_fb = -(R_T @ (self.kp * eta_error + self.ki * self.integral) + self.kd * nu_error)
+        tau_ff = self.M @ setpoint.nu_dot + damping(setpoint.nu, self.p) @ setpoint.nu
+        return tau_ff + tau_fb
