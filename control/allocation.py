@@ -110,9 +110,10 @@ def reachable_forces(tau, ideal: np.ndarray, azimuth: np.ndarray, budget: float,
     if spans[0] is None or spans[1] is None:
         return None
     lo, hi = max(spans[0][0], X - spans[1][1]), min(spans[0][1], X - spans[1][0])
-    if lo > hi:
+    # A demand made at the edge of the reachable sector must not be lost to rounding.
+    if lo > hi + 1e-9 * f_max:
         return None
-    f1x = min(max(ideal[0, 0], lo), hi)
+    f1x = min(max(ideal[0, 0], lo), max(lo, hi))
     return np.array([[f1x, ideal[0, 1]], [X - f1x, ideal[1, 1]]])
 
 
@@ -120,6 +121,8 @@ def _reachable_surge(fy: float, azimuth: float, arc: float, f_max: float) -> tup
     """The f_x with (f_x, fy) in the sector {rho (cos a, sin a): 0 <= rho <= f_max, |a - azimuth| <= arc}.
     The sector is convex, so these form an interval whose ends lie on its boundary: the two edge
     rays and the arc."""
+    if abs(fy) <= 1e-9 * f_max:
+        fy = 0.0  # a lateral part that is rounding noise must not lose the line its way through the origin
     ends = []
     for edge in (azimuth - arc, azimuth + arc):
         c, s = math.cos(edge), math.sin(edge)
@@ -127,7 +130,7 @@ def _reachable_surge(fy: float, azimuth: float, arc: float, f_max: float) -> tup
             rho = fy / s
             if 0.0 <= rho <= f_max:
                 ends.append(rho * c)
-        elif abs(fy) <= 1e-12:
+        elif fy == 0.0:
             ends += [0.0, f_max * c]
     if abs(fy) <= f_max:
         for fx in (-math.sqrt(f_max**2 - fy**2), math.sqrt(f_max**2 - fy**2)):
