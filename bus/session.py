@@ -74,11 +74,15 @@ class Bus:
         """Samples rejected at decoding since the session opened."""
 
     def publish(self, key: str, message: BaseModel) -> None:
+        self.put(key, message.model_dump_json().encode())
+
+    def put(self, key: str, payload: bytes) -> None:
+        """Publish raw bytes (a replay, or a test of what receivers do with bad input)."""
         with self._lock:
             publisher = self._publishers.get(key)
             if publisher is None:
                 publisher = self._publishers[key] = self._session.declare_publisher(key)
-        publisher.put(message.model_dump_json())
+        publisher.put(payload)
 
     def subscribe(self, key: str, message_type: type[M], callback: Callable[[str, M], None]) -> None:
         """Call `callback(key, message)` for every valid sample on `key` (wildcards allowed)."""

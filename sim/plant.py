@@ -6,7 +6,7 @@ State: pose eta and velocity nu (vessel.kinetics), and per thruster the propelle
 the azimuth alpha (rad). Thruster dynamics (milliampere-model.md, vessel/params.yaml):
 
     n_dot     = (n_cmd - n) / T_n                          first-order propeller response
-    alpha_dot = sat(K_a wrap(alpha_cmd - alpha), rate_max)   rate-limited azimuth servo
+    alpha_dot = rate_max tanh(K_a wrap(alpha_cmd - alpha) / rate_max)   saturated azimuth servo
     f         = k n|n|                                     with n_cmd <= rpm_max, so f <= 500 N
 
 The whole step (all four RK4 stages) is one CasADi function built from the vessel's own equations,
@@ -57,7 +57,9 @@ def _plant_dot(x, n_cmd, alpha_cmd, wind_ne, p: VesselParams):
     force = th.k_force * n * ca.fabs(n)
     tau = tau_from_thrusters(force, alpha, p, CASADI)
     error = ca.atan2(ca.sin(alpha_cmd - alpha), ca.cos(alpha_cmd - alpha))
-    alpha_dot = ca.fmin(ca.fmax(th.azimuth_gain * error, -th.azimuth_rate_max), th.azimuth_rate_max)
+    # A smooth saturation: gain K_a for small errors, never faster than the rate limit, and smooth
+    # enough that RK4 keeps its fourth order through the switch (a hard clip does not).
+    alpha_dot = th.azimuth_rate_max * ca.tanh(th.azimuth_gain * error / th.azimuth_rate_max)
     n_dot = (n_cmd - n) / th.propeller_time_constant
     return ca.vertcat(state_dot(x[0:6], tau, wind_ne, p, CASADI), n_dot, alpha_dot)
 

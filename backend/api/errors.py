@@ -1,0 +1,39 @@
+"""Every rejection is a 4xx with a one-sentence `detail` (CONTRACT.md "Errors")."""
+
+from __future__ import annotations
+
+from fastapi import FastAPI, Request, status
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+
+from backend.services import SimUnavailable
+
+
+def sentence_for(error: dict) -> str:
+    """One sentence from pydantic's first error: where the problem is and what is expected."""
+    # Union members appear in `loc` as tags such as 'constrained-float' or "literal['max']": not fields.
+    loc = [str(part) for part in error.get("loc", ())
+           if part not in ("body", "query", "path") and (isinstance(part, int) or str(part).isidentifier())]
+    where = ".".join(loc) or "the request body"
+    message = error.get("msg", "is invalid").removeprefix("Value error, ")
+    if error.get("type") == "finite_number":
+        message = "must be a finite number, not NaN or infinity"
+    elif error.get("type") == "extra_forbidden":
+        message = "is not a known field; remove it"
+    elif error.get("type") == "missing":
+        message = "is required"
+    else:
+        message = message[0].lower() + message[1:] if message else "is invalid"
+    return f"Invalid {where}: {message}."
+
+
+def install(app: FastAPI) -> None:
+    @app.exception_handler(RequestValidationError)
+    async def _validation(_request: Request, exc: RequestValidationError) -> JSONResponse:
+        errors = exc.errors()
+        detail = sentence_for(errors[0]) if errors else "The request is invalid."
+        return JSONResponse({"detail": detail}, status_code=status.HTTP_422_UNPROCESSABLE_CONTENT)
+
+    @app.exception_handler(SimUnavailable)
+    async def _sim_unavailable(_request: Request, exc: SimUnavailable) -> JSONResponse:
+        return JSONResponse({"detail": str(exc)}, status_code=status.HTTP_503_SERVICE_UNAVAILABLE)

@@ -1,0 +1,108 @@
+"""Request and response models of the REST API (CONTRACT.md "Units and shapes"): SI units, with
+angles in degrees at this edge only, in fields ending `_deg`."""
+
+from __future__ import annotations
+
+import math
+from typing import Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from sim.config import MAX_TIME_SCALE
+
+
+class Schema(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+def heading_deg_from(psi: float) -> float:
+    """A heading in [0, 360) degrees from radians."""
+    return math.degrees(psi) % 360.0
+
+
+class Pose(Schema):
+    north: float = Field(description="m, NED", examples=[24.0])
+    east: float = Field(description="m, NED", examples=[31.0])
+    heading_deg: float = Field(description="clockwise from north; any real accepted, returned in [0, 360)",
+                               examples=[280.0])
+
+    @property
+    def psi(self) -> float:
+        return math.atan2(math.sin(math.radians(self.heading_deg)), math.cos(math.radians(self.heading_deg)))
+
+
+class PosePublic(Pose):
+    lat: float | None = Field(None, description="WGS84 latitude, deg")
+    lon: float | None = Field(None, description="WGS84 longitude, deg")
+
+
+class Velocity(Schema):
+    u: float = Field(description="surge, m/s")
+    v: float = Field(description="sway, m/s")
+    r_deg_s: float = Field(description="yaw rate, deg/s")
+
+
+class ThrusterPublic(Schema):
+    azimuth_deg: float
+    force_n: float
+    rpm: float
+
+
+class WindPublic(Schema):
+    speed: float = Field(ge=0.0, le=40.0, description="mean speed, m/s", examples=[3.0])
+    from_deg: float = Field(description="the direction it blows from, deg", examples=[45.0])
+    gust_std: float = Field(0.0, ge=0.0, le=20.0, description="gust standard deviation, m/s")
+
+
+class MissionRef(Schema):
+    id: str
+    state: str
+
+
+class VesselState(Schema):
+    t: float
+    pose: PosePublic
+    velocity: Velocity
+    thrusters: list[ThrusterPublic]
+    mode: Literal["auto", "safe", "idle"]
+    mission: MissionRef | None
+    wind: WindPublic | None
+
+
+class Health(Schema):
+    status: Literal["ok"]
+    version: str
+
+
+class ClockPublic(Schema):
+    t: float = Field(description="sim time, s")
+    time_scale: Union[float, Literal["max"]]
+    running: bool
+
+
+class TimeScaleUpdate(Schema):
+    scale: Union[float, Literal["max"]] = Field(
+        description=f"sim seconds per wall second, in (0, {MAX_TIME_SCALE:g}], or 'max' (lockstep)",
+        examples=[10.0, "max"])
+
+    @field_validator("scale", mode="before")
+    @classmethod
+    def _in_range_or_max(cls, value):
+        # One sentence for every wrong value, rather than one per member of the union.
+        if value == "max":
+            return value
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value <= MAX_TIME_SCALE:
+            raise ValueError(f"must be a number in (0, {MAX_TIME_SCALE:g}] or 'max'")
+        return float(value)
+
+
+class SimReset(Schema):
+    vessel: str = Field(examples=["milliampere"])
+    pose: Pose | None = None
+    berth: str | None = Field(None, description="a berth id of the current map")
+
+    @model_validator(mode="after")
+    def _one_target(self) -> "SimReset":
+        if (self.pose is None) == (self.berth is None):
+            raise ValueError("give exactly one of 'pose' or 'berth'")
+        return self

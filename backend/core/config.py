@@ -1,0 +1,54 @@
+"""The backend's settings: one pydantic-settings class, read from FERRY_* environment variables
+(CONTRACT.md, "Starting it")."""
+
+from __future__ import annotations
+
+import ipaddress
+import secrets
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from bus.messages import TimeScale
+from sim.config import DEFAULT_VESSEL
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="FERRY_", extra="ignore")
+
+    host: str = "127.0.0.1"
+    port: int = Field(8000, ge=1, le=65535)
+    map: str = "brattora"
+    time_scale: TimeScale = 1.0
+    operator_token: str | None = None
+    observer_token: str | None = None
+    data_dir: Path = Path("data")
+    viser_port: int = Field(8080, ge=1, le=65535)
+    vessels: list[str] = [DEFAULT_VESSEL]
+    embedded_sim: bool = True
+    """Run the simulator in this process (the embedded default); false when it runs elsewhere."""
+    log_level: Literal["debug", "info", "warning", "error"] = "info"
+
+    @field_validator("time_scale", mode="before")
+    @classmethod
+    def _parse_time_scale(cls, value):
+        return value if value == "max" else float(value)
+
+    @property
+    def is_local(self) -> bool:
+        try:
+            return ipaddress.ip_address(self.host).is_loopback
+        except ValueError:
+            return self.host == "localhost"
+
+    def with_tokens(self) -> "Settings":
+        """Settings with both tokens set: unset ones are generated, but only when bound to loopback;
+        a server reachable from elsewhere must be given its secrets."""
+        if not self.is_local and not (self.operator_token and self.observer_token):
+            raise ValueError(f"Binding to {self.host} needs FERRY_OPERATOR_TOKEN and FERRY_OBSERVER_TOKEN set.")
+        return self.model_copy(update={
+            "operator_token": self.operator_token or secrets.token_urlsafe(24),
+            "observer_token": self.observer_token or secrets.token_urlsafe(24),
+        })

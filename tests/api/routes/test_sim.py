@@ -1,0 +1,72 @@
+from __future__ import annotations
+
+import time
+
+import pytest
+
+
+def test_get_clock_advances(client, observer):
+    first = client.get("/api/v1/sim", headers=observer).json()
+    assert first["time_scale"] == 10.0 and first["running"] is True
+    time.sleep(0.3)
+    assert client.get("/api/v1/sim", headers=observer).json()["t"] > first["t"]
+
+
+@pytest.mark.parametrize("scale", [2.5, "max", 1000])
+def test_set_time_scale(client, operator, scale):
+    response = client.put("/api/v1/sim/time-scale", json={"scale": scale}, headers=operator)
+    assert response.status_code == 200 and response.json()["time_scale"] == scale
+
+
+def test_set_time_scale_needs_an_operator(client, observer):
+    response = client.put("/api/v1/sim/time-scale", json={"scale": 2}, headers=observer)
+    assert response.status_code == 403
+    assert response.json() == {"detail": "This command needs an operator token; an observer token only reads."}
+    assert client.get("/api/v1/sim", headers=observer).json()["time_scale"] == 10.0
+
+
+@pytest.mark.parametrize("body, detail", [
+    ('{"scale": NaN}', "Invalid scale: must be a number in (0, 1000] or 'max'."),
+    ('{"scale": 0}', "Invalid scale: must be a number in (0, 1000] or 'max'."),
+    ('{"scale": 5000}', "Invalid scale: must be a number in (0, 1000] or 'max'."),
+    ('{"scale": "fast"}', "Invalid scale: must be a number in (0, 1000] or 'max'."),
+    ('{"scale": true}', "Invalid scale: must be a number in (0, 1000] or 'max'."),
+    ('{"scale": 2, "unit": "x"}', "Invalid unit: is not a known field; remove it."),
+    ('{}', "Invalid scale: is required."),
+])
+def test_set_time_scale_invalid(client, operator, observer, body, detail):
+    response = client.put("/api/v1/sim/time-scale", content=body,
+                          headers={**operator, "Content-Type": "application/json"})
+    assert response.status_code == 422
+    assert response.json() == {"detail": detail}
+    assert client.get("/api/v1/sim", headers=observer).json()["time_scale"] == 10.0
+
+
+def test_set_and_get_wind(client, operator, observer):
+    response = client.put("/api/v1/sim/wind", json={"speed": 3.0, "from_deg": -45.0}, headers=operator)
+    assert response.status_code == 200
+    assert response.json() == {"speed": 3.0, "from_deg": pytest.approx(315.0), "gust_std": 0.0}
+    assert client.get("/api/v1/sim/wind", headers=observer).json()["from_deg"] == pytest.approx(315.0)
+
+
+def test_reset_with_nan_pose_changes_nothing(client, operator, observer):
+    before = client.get("/api/v1/vessels/milliampere/state", headers=observer)
+    body = '{"vessel": "milliampere", "pose": {"north": NaN, "east": 0, "heading_deg": 0}}'
+    response = client.post("/api/v1/sim/reset", content=body, headers={**operator, "Content-Type": "application/json"})
+    assert response.status_code == 422
+    assert response.json() == {"detail": "Invalid pose.north: must be a finite number, not NaN or infinity."}
+    if before.status_code == 200:
+        after = client.get("/api/v1/vessels/milliampere/state", headers=observer).json()
+        assert after["pose"]["north"] == before.json()["pose"]["north"]
+
+
+@pytest.mark.parametrize("body, status, detail", [
+    ({"vessel": "milliampere"}, 422, "Invalid the request body: give exactly one of 'pose' or 'berth'."),
+    ({"vessel": "nope", "pose": {"north": 0, "east": 0, "heading_deg": 0}}, 422,
+     "Unknown vessel 'nope'; known: milliampere."),
+    ({"vessel": "milliampere", "pose": {"north": "here", "east": 0, "heading_deg": 0}}, 422,
+     "Invalid pose.north: input should be a valid number, unable to parse string as a number."),
+])
+def test_reset_invalid(client, operator, body, status, detail):
+    response = client.post("/api/v1/sim/reset", json=body, headers=operator)
+    assert response.status_code == status and response.json() == {"detail": detail}

@@ -1,0 +1,39 @@
+from __future__ import annotations
+
+import pytest
+
+from tests.utils.waiting import wait_for
+
+
+def test_list_vessels(client, observer):
+    response = client.get("/api/v1/vessels", headers=observer)
+    assert response.status_code == 200 and response.json() == ["milliampere"]
+
+
+def test_vessel_state_comes_from_the_bus(client, observer, operator):
+    reset = {"vessel": "milliampere", "pose": {"north": 12.0, "east": -3.0, "heading_deg": -90.0}}
+    assert client.post("/api/v1/sim/reset", json=reset, headers=operator).status_code == 200
+
+    def moved():
+        r = client.get("/api/v1/vessels/milliampere/state", headers=observer)
+        return r.json() if r.status_code == 200 and r.json()["pose"]["north"] == 12.0 else None
+
+    state = wait_for(moved, what="the reset pose on the bus")
+    assert state["pose"] == {"north": 12.0, "east": -3.0, "heading_deg": pytest.approx(270.0), "lat": None, "lon": None}
+    assert state["velocity"] == {"u": 0.0, "v": 0.0, "r_deg_s": 0.0}
+    assert len(state["thrusters"]) == 2 and state["mode"] == "idle" and state["mission"] is None
+    assert state["t"] > 0
+
+
+def test_vessel_state_unknown_vessel(client, observer):
+    response = client.get("/api/v1/vessels/titanic/state", headers=observer)
+    assert response.status_code == 404
+    assert response.json() == {"detail": "Unknown vessel 'titanic'; GET /api/v1/vessels lists the known ones."}
+
+
+def test_vessel_state_needs_a_token(client):
+    response = client.get("/api/v1/vessels/milliampere/state")
+    assert response.status_code == 401
+    assert response.json()["detail"] == "This request needs an 'Authorization: Bearer <token>' header."
+    wrong = client.get("/api/v1/vessels/milliampere/state", headers={"Authorization": "Bearer guess"})
+    assert wrong.status_code == 401 and wrong.json()["detail"] == "The bearer token is not valid for this server."

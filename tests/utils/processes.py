@@ -1,0 +1,28 @@
+"""Start project components as separate OS processes, as the distributed deployment runs them."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from contextlib import contextmanager
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@contextmanager
+def component(module: str, *args: str, env: dict[str, str] | None = None):
+    """`python -m module args` with extra environment; terminated (then killed) on exit."""
+    process = subprocess.Popen([sys.executable, "-m", module, *args], cwd=ROOT,
+                               env={**os.environ, **(env or {})},
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        yield process
+    finally:
+        process.terminate()
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()
