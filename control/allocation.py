@@ -77,25 +77,25 @@ def allocate(tau, previous: Allocation | None = None, dt: float = LOOP_PERIOD_S,
 
 def saturate(tau, p: VesselParams = PARAMS) -> np.ndarray:
     """The nearest attainable tau, saturating N, then Y, then X (the order in the module docstring)."""
-    X, Y, N = tau
+    X, Y, N = (float(v) for v in tau)
     f_max = p.thrusters.force_max
-    a, b = _lateral_gains(p)
-    N = np.clip(N, -f_max / abs(b[0]), f_max / abs(b[0]))
+    (a1, a2), (b1, b2) = _lateral_gains(p)
+    N = _clip(N, -f_max / b1, f_max / b1)
     # Both lateral parts f_iy = a_i Y + b_i N within +-f_max bound Y to an interval (a_i > 0).
-    Y = np.clip(Y, np.max((-f_max - b * N) / a), np.min((f_max - b * N) / a))
-    reach = _surge_reach(a * Y + b * N, f_max)
-    X = np.clip(X, -reach.sum(), reach.sum())
-    return np.array([X, Y, N])
+    Y = _clip(Y, max((-f_max - b1 * N) / a1, (-f_max - b2 * N) / a2),
+              min((f_max - b1 * N) / a1, (f_max - b2 * N) / a2))
+    reach = _surge_reach(a1 * Y + b1 * N, f_max) + _surge_reach(a2 * Y + b2 * N, f_max)
+    return np.array([_clip(X, -reach, reach), Y, N])
 
 
 def power_optimal_forces(tau, p: VesselParams = PARAMS) -> np.ndarray:
     """Rows F_i = (f_ix, f_iy) minimising |F_1|^2 + |F_2|^2 for an attainable tau (module docstring)."""
-    X, Y, N = tau
-    a, b = _lateral_gains(p)
-    fy = a * Y + b * N
-    reach = _surge_reach(fy, p.thrusters.force_max)
-    f1x = np.clip(X / 2, max(-reach[0], X - reach[1]), min(reach[0], X + reach[1]))
-    return np.array([[f1x, fy[0]], [X - f1x, fy[1]]])
+    X, Y, N = (float(v) for v in tau)
+    (a1, a2), (b1, b2) = _lateral_gains(p)
+    f1y, f2y = a1 * Y + b1 * N, a2 * Y + b2 * N
+    reach1, reach2 = _surge_reach(f1y, p.thrusters.force_max), _surge_reach(f2y, p.thrusters.force_max)
+    f1x = _clip(X / 2, max(-reach1, X - reach2), min(reach1, X + reach2))
+    return np.array([[f1x, f1y], [X - f1x, f2y]])
 
 
 def reachable_forces(tau, ideal: np.ndarray, azimuth: np.ndarray, budget: float,
@@ -113,7 +113,7 @@ def reachable_forces(tau, ideal: np.ndarray, azimuth: np.ndarray, budget: float,
     # A demand made at the edge of the reachable sector must not be lost to rounding.
     if lo > hi + 1e-9 * f_max:
         return None
-    f1x = min(max(ideal[0, 0], lo), max(lo, hi))
+    f1x = _clip(ideal[0, 0], lo, max(lo, hi))
     return np.array([[f1x, ideal[0, 1]], [X - f1x, ideal[1, 1]]])
 
 
@@ -133,22 +133,27 @@ def _reachable_surge(fy: float, azimuth: float, arc: float, f_max: float) -> tup
         elif fy == 0.0:
             ends += [0.0, f_max * c]
     if abs(fy) <= f_max:
-        for fx in (-math.sqrt(f_max**2 - fy**2), math.sqrt(f_max**2 - fy**2)):
-            if abs(wrap_angle(math.atan2(fy, fx) - azimuth)) <= arc:
+        reach = _surge_reach(fy, f_max)
+        for fx in (-reach, reach):
+            if abs(math.remainder(math.atan2(fy, fx) - azimuth, 2 * math.pi)) <= arc:
                 ends.append(fx)
     return (min(ends), max(ends)) if ends else None
 
 
-def _lateral_gains(p: VesselParams) -> tuple[np.ndarray, np.ndarray]:
+def _lateral_gains(p: VesselParams) -> tuple[tuple[float, float], tuple[float, float]]:
     """a, b in f_iy = a_i Y + b_i N: the inverse of Y = f_1y + f_2y, N = x_1 f_1y + x_2 f_2y."""
     x1, x2 = p.geometry.thruster_x
     length = x1 - x2
-    return np.array([-x2, x1]) / length, np.array([1.0, -1.0]) / length
+    return (-x2 / length, x1 / length), (1.0 / length, -1.0 / length)
 
 
-def _surge_reach(fy: np.ndarray, f_max: float) -> np.ndarray:
+def _surge_reach(fy: float, f_max: float) -> float:
     """Largest |f_ix| that keeps |F_i| <= f_max."""
-    return np.sqrt(np.maximum(f_max**2 - fy**2, 0.0))
+    return math.sqrt(max(f_max**2 - fy**2, 0.0))
+
+
+def _clip(x: float, lo: float, hi: float) -> float:
+    return min(max(x, lo), hi)
 
 
 def _directions(forces: np.ndarray, fallback: np.ndarray) -> np.ndarray:

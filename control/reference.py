@@ -1,6 +1,7 @@
 """A smooth reference through a sequence of poses: minimum-jerk segments (Flash and Hogan 1985).
 
     PoseSequence(poses, durations).sample(t) -> Setpoint
+    four_corner(side_m, leg_s, turn_s) -> PoseSequence
 
 Each segment moves pose k to pose k+1 along s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5, tau = (t - t_k) / T_k,
 which starts and ends at rest with zero acceleration. Headings are taken as given, not wrapped, so the
@@ -10,6 +11,8 @@ caller chooses the way round. Body-frame velocity and acceleration follow from e
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -45,3 +48,12 @@ class PoseSequence:
         r = nu[2]
         nu_dot = R_T @ (step * s_ddot) - np.array([-r * nu[1], r * nu[0], 0.0])
         return Setpoint(eta=eta, nu=nu, nu_dot=nu_dot)
+
+
+def four_corner(side_m: float = 10.0, leg_s: float = 40.0, turn_s: float = 30.0) -> PoseSequence:
+    """The four-corner DP trial NTNU runs on milliAmpere: a square box traversed clockwise from the
+    origin, heading north first; at each corner the vessel turns 90 degrees clockwise on the spot."""
+    q, d = math.pi / 2, side_m
+    poses = [(0, 0, 0), (d, 0, 0), (d, 0, q), (d, d, q), (d, d, 2 * q), (0, d, 2 * q),
+             (0, d, 3 * q), (0, 0, 3 * q), (0, 0, 4 * q)]
+    return PoseSequence(poses, [leg_s, turn_s] * 4)

@@ -8,7 +8,8 @@ import numpy as np
 
 from control.angles import wrap_angle
 from control.dp import DPController, Setpoint
-from control.reference import PoseSequence
+from control.reference import four_corner
+from vessel.kinetics import damping, mass_matrix
 from vessel.wind import wind_ne_from
 
 SETTLE_S = 100.0
@@ -25,19 +26,40 @@ def test_station_keeping_in_3_m_s_wind_from_45_deg_off_the_bow(closed_loop):
     assert np.degrees(heading_error.max()) < 3.0
 
 
-def four_corner_reference() -> PoseSequence:
-    """10 m x 10 m box, clockwise; at each corner the vessel turns 90 degrees on the spot."""
-    q = math.pi / 2
-    poses = [(0, 0, 0), (10, 0, 0), (10, 0, q), (10, 10, q), (10, 10, 2 * q), (0, 10, 2 * q),
-             (0, 10, 3 * q), (0, 0, 3 * q), (0, 0, 4 * q)]
-    return PoseSequence(poses, [40.0, 30.0] * 4)
-
-
 def test_four_corner_rms_position_error_below_half_a_metre(closed_loop):
-    reference = four_corner_reference()
+    reference = four_corner()
     run = closed_loop(reference.sample, reference.duration + 20.0)
     error = np.hypot(*(run.eta[:, :2] - run.eta_d[:, :2]).T)
     rms = math.sqrt(np.mean(error**2))
     heading_error = np.degrees(np.abs(wrap_angle(run.eta[:, 2] - run.eta_d[:, 2])))
     print(f"RMS position error {rms:.3f} m, max {error.max():.3f} m, max heading error {heading_error.max():.2f} deg")
     assert rms < 0.5
+
+
+def test_on_the_reference_only_the_feed_forward_acts():
+    setpoint = Setpoint(eta=np.array([5.0, -3.0, 2.0]), nu=np.array([0.8, 0.1, 0.05]), nu_dot=np.array([0.02, -0.01, 0.003]))
+    tau = DPController().calc_tau_from_tracking_error(setpoint.eta, setpoint.nu, setpoint)
+    np.testing.assert_allclose(tau, mass_matrix() @ setpoint.nu_dot + damping(setpoint.nu) @ setpoint.nu)
+
+
+def test_pose_error_is_rotated_into_the_body_and_heading_error_wrapped():
+    # 1 m north of a hold point while heading east: the 100 N correction points south, which is the
+    # vessel's starboard side, so Y = +100 N.
+    controller = DPController()
+    tau = controller.calc_tau_from_tracking_error([1.0, 0.0, math.pi / 2], np.zeros(3), Setpoint.hold([0.0, 0.0, math.pi / 2]), dt=0.0)
+    np.testing.assert_allclose(tau, [0.0, 100.0, 0.0], atol=1e-9)
+    # 350 deg against 10 deg is 20 deg the short way round: N = -200 * (-20 deg).
+    tau = controller.calc_tau_from_tracking_error([0.0, 0.0, math.radians(350.0)], np.zeros(3), Setpoint.hold([0.0, 0.0, math.radians(10.0)]), dt=0.0)
+    np.testing.assert_allclose(tau[2], 200.0 * math.radians(20.0))
+
+
+def test_integral_contribution_is_held_at_the_anti_windup_limit():
+    controller = DPController()
+    hold = Setpoint.hold([0.0, 0.0, 0.0])
+    for _ in range(1000):  # 100 s of a 10 m, 10 m, 1 rad error: K_i e t far beyond the limits
+        tau = controller.calc_tau_from_tracking_error([10.0, 10.0, 1.0], np.zeros(3), hold)
+    R_T = np.array([[math.cos(1.0), math.sin(1.0), 0.0], [-math.sin(1.0), math.cos(1.0), 0.0], [0.0, 0.0, 1.0]])
+    np.testing.assert_allclose(tau, -R_T @ (np.array([1000.0, 1000.0, 200.0]) + [150.0, 150.0, 200.0]))
+    # Anti-windup lets the integral unwind at once: one step of opposite error moves it off the limit.
+    controller.calc_tau_from_tracking_error([-10.0, -10.0, -1.0], np.zeros(3), hold)
+    assert np.all(np.abs(controller.ki * controller.integral) < [150.0, 150.0, 200.0])
