@@ -17,7 +17,8 @@ import numpy as np
 
 from bus.session import Bus, BusConfig
 from sim.config import DEFAULT_VESSEL, GnssNoise, SimConfig
-from sim.plant import SimState, wrap_angle
+from sim.plant import SimState
+from vessel.angles import wrap_angle
 from sim.simulator import Simulator
 
 

@@ -68,6 +68,8 @@ class Lockstep:
     def wait(self, t: float, service: Callable[[], None] = lambda: None) -> list[str]:
         """Block until no participant is due at or before t; returns those dropped for timing out.
         `service` runs while waiting, so requests to the simulator are still answered."""
+        if not self._next_due:  # the common case at scale 'max' with no participants: no lock
+            return []
         deadline = time.monotonic() + self.timeout_s
         with self._cond:
             while True:

@@ -6,7 +6,8 @@ import numpy as np
 
 from bus.messages import Nav
 from sim.config import GnssNoise
-from sim.plant import SimState, wrap_angle
+from sim.plant import SimState
+from vessel.angles import wrap_angle
 
 
 def measure(t: float, state: SimState, noise: GnssNoise, rng: np.random.Generator) -> Nav:

@@ -21,12 +21,15 @@ from functools import cache
 import casadi as ca
 import numpy as np
 
+from vessel.angles import wrap_angle
 from vessel.kinetics import state_dot
 from vessel.ops import CASADI
 from vessel.params import PARAMS, VesselParams
 from vessel.thrusters import force_from_rpm, rpm_for_force, tau_from_thrusters
 
 N_THRUSTERS = 2
+_ANGLES = [2, 8, 9]
+"""Indices of psi and the two azimuths in the plant state vector."""
 
 
 @dataclass(frozen=True)
@@ -91,24 +94,21 @@ class Plant:
         self._buffer, self._evaluate = rk4_function(p).buffer()
         self._buffer.set_arg(0, memoryview(self._z))
         self._buffer.set_res(0, memoryview(self._x_next))
+        self._cmd: ThrusterCmd | None = None
 
     def step(self, state: SimState, cmd: ThrusterCmd, wind_ne, dt: float) -> SimState:
         """Advance by dt seconds under a held command and wind [north, east] (m/s)."""
-        th = self.p.thrusters
-        # The force command saturates here, at the thruster: 0..force_max.
-        force = np.clip(np.asarray(cmd.force, dtype=float), 0.0, th.force_max)
         z = self._z
+        if cmd is not self._cmd:  # a held command is converted once, not every step
+            # The force command saturates here, at the thruster: 0..force_max.
+            force = np.clip(np.asarray(cmd.force, dtype=float), 0.0, self.p.thrusters.force_max)
+            z[10:12] = rpm_for_force(force, self.p)
+            z[12:14] = cmd.azimuth
+            self._cmd = cmd
         z[0:3], z[3:6], z[6:8], z[8:10] = state.eta, state.nu, state.rpm, state.azimuth
-        z[10:12] = rpm_for_force(force, self.p)
-        z[12:14] = cmd.azimuth
         z[14:16] = wind_ne
         z[16] = dt
         self._evaluate()
-        x = self._x_next
-        return SimState(eta=np.array([x[0], x[1], wrap_angle(x[2])]), nu=x[3:6].copy(),
-                        rpm=x[6:8].copy(), azimuth=wrap_angle(x[8:10]))
-
-
-def wrap_angle(a):
-    """Wrap to (-pi, pi]."""
-    return np.pi - np.mod(np.pi - a, 2 * np.pi)
+        x = self._x_next.copy()
+        x[_ANGLES] = wrap_angle(x[_ANGLES])
+        return SimState(eta=x[0:3], nu=x[3:6], rpm=x[6:8], azimuth=x[8:10])

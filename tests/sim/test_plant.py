@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sim.plant import Plant, SimState, ThrusterCmd, wrap_angle
+from sim.plant import Plant, SimState, ThrusterCmd
+from vessel.angles import wrap_angle
 from tests.utils.vessel import cmd_for_tau, positive_root, steady_tau
 from vessel.params import PARAMS
 

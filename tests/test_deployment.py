@@ -1,0 +1,65 @@
+"""docker-compose.yml stays true to the code, and its topology runs here without Docker: the
+simulator and the backend as separate OS processes over Zenoh on loopback."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+from pathlib import Path
+
+import httpx
+import yaml
+
+from backend.core.config import Settings
+from tests.utils.network import free_port, loopback_endpoint
+from tests.utils.processes import ROOT, component
+from tests.utils.waiting import wait_for
+
+BUS_ENV = {"FERRY_ZENOH_MODE", "FERRY_ZENOH_LISTEN", "FERRY_ZENOH_CONNECT"}
+
+
+def compose() -> dict:
+    return yaml.safe_load((ROOT / "docker-compose.yml").read_text())
+
+
+def test_compose_services_run_modules_that_exist():
+    for name, service in compose()["services"].items():
+        command = service.get("command", [])
+        if command[:2] == ["python", "-m"]:
+            assert importlib.util.find_spec(command[2]) is not None, f"{name} runs a missing module"
+
+
+def test_compose_sets_only_variables_the_code_reads():
+    known = {f"FERRY_{name.upper()}" for name in Settings.model_fields} | BUS_ENV
+    for name, service in compose()["services"].items():
+        for variable in service.get("environment", {}):
+            assert variable in known, f"{name} sets {variable}, which nothing reads"
+
+
+def test_dockerfile_copies_every_package():
+    dockerfile = (ROOT / "Dockerfile").read_text()
+    packages = re.search(r'include = \[(.*?)\]', (ROOT / "pyproject.toml").read_text()).group(1)
+    for package in re.findall(r'"(\w+)\*"', packages):
+        assert f"COPY {package} {package}" in dockerfile
+        assert Path(ROOT / package).is_dir()
+
+
+def test_backend_and_simulator_as_separate_processes():
+    endpoint, port = loopback_endpoint(), free_port()
+    headers = {"Authorization": "Bearer obs"}
+    with component("sim", "--vessel", "milliampere", "--north", "7", env={"FERRY_ZENOH_LISTEN": endpoint}), \
+            component("backend.run", env={"FERRY_ZENOH_LISTEN": "", "FERRY_ZENOH_CONNECT": endpoint,
+                                          "FERRY_EMBEDDED_SIM": "false", "FERRY_PORT": str(port),
+                                          "FERRY_OPERATOR_TOKEN": "op", "FERRY_OBSERVER_TOKEN": "obs"}):
+        url = f"http://127.0.0.1:{port}/api/v1"
+
+        def state():
+            try:
+                response = httpx.get(f"{url}/vessels/milliampere/state", headers=headers, timeout=1.0)
+            except httpx.TransportError:
+                return None
+            return response.json() if response.status_code == 200 else None
+
+        assert wait_for(state, timeout_s=30, what="state via the backend")["pose"]["north"] == 7.0
+        clock = httpx.get(f"{url}/sim", headers=headers).json()
+        assert clock["time_scale"] == 1.0 and clock["running"] is True
