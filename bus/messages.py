@@ -31,6 +31,22 @@ class Nav(Message):
     valid: bool = Field(True, description="false when the receiver has no fix")
 
 
+class Reference(Message):
+    """One sample of the trajectory the DP controller tracks, at 10 Hz (Paper E §3.4, §4): pose,
+    body-frame velocity and its derivative at time t. A pose alone (velocities zero) asks to hold it."""
+
+    t: Time
+    north: float = Field(description="m, NED")
+    east: float = Field(description="m, NED")
+    psi: float = Field(description="heading, rad, clockwise from north (any real number)")
+    u: float = Field(0.0, description="surge velocity, m/s")
+    v: float = Field(0.0, description="sway velocity, m/s")
+    r: float = Field(0.0, description="yaw rate, rad/s")
+    u_dot: float = Field(0.0, description="surge acceleration, m/s2")
+    v_dot: float = Field(0.0, description="sway acceleration, m/s2")
+    r_dot: float = Field(0.0, description="yaw acceleration, rad/s2")
+
+
 class ThrusterCommand(Message):
     force: float = Field(ge=0.0, description="commanded force along the azimuth, N")
     azimuth: float = Field(description="commanded azimuth, rad, 0 = thrust forward")

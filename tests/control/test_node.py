@@ -1,0 +1,149 @@
+"""The control node: tracks a fresh reference, holds on loss of reference or navigation and says so,
+and closes the loop with the simulator over the bus in lockstep."""
+
+from __future__ import annotations
+
+import math
+import threading
+from collections import defaultdict
+
+import numpy as np
+import pytest
+
+from bus import keys
+from bus.messages import Clock, ClockAck, Event, Nav, Reference
+from control.node import ControlNode, Mode
+from control.reference import PoseSequence
+from sim.plant import SimState
+from sim.simulator import Simulator
+from tests.utils.waiting import wait_for
+
+V = "milliampere"
+
+
+class RecordingBus:
+    """Stands in for bus.session.Bus: records what is published and delivers what a test sends."""
+
+    def __init__(self):
+        self.published: dict[str, list] = defaultdict(list)
+        self._callbacks: dict[str, list] = defaultdict(list)
+
+    def publish(self, key, message):
+        self.published[key].append(message)
+
+    def subscribe(self, key, _message_type, callback):
+        self._callbacks[key].append(callback)
+
+    def deliver(self, key, message):
+        for callback in self._callbacks[key]:
+            callback(key, message)
+
+    def tick(self, t: float) -> None:
+        self.deliver(keys.CLOCK, Clock(t=t, time_scale="max", running=True))
+
+
+def nav_at(t: float, north=0.0, east=0.0, psi=0.0) -> Nav:
+    return Nav(t=t, north=north, east=east, psi=psi, u=0.0, v=0.0, r=0.0)
+
+
+def events(bus: RecordingBus) -> list[str]:
+    return [e.message for e in bus.published[keys.event(V)]]
+
+
+@pytest.fixture
+def recording():
+    bus = RecordingBus()
+    return bus, ControlNode(bus, V)
+
+
+def test_fresh_reference_is_tracked_and_ticks_are_acked(recording):
+    bus, node = recording
+    bus.deliver(keys.nav(V), nav_at(0.0))
+    bus.deliver(keys.reference(V), Reference(t=0.0, north=2.0, east=0.0, psi=0.0))
+    bus.tick(0.0)
+    bus.tick(0.05)  # not due: one command per 0.1 s
+    bus.tick(0.1)
+    assert node.mode is Mode.TRACK and events(bus) == [Mode.TRACK.value]
+    commands = bus.published[keys.actuators_cmd(V)]
+    assert [c.t for c in commands] == [0.0, 0.1]
+    # 2 m ahead: K_p 2 m = 200 N of surge plus the first integral steps, split evenly, pointing ahead.
+    assert [th.azimuth for th in commands[0].thrusters] == pytest.approx([0.0, 0.0], abs=1e-12)
+    assert sum(th.force for th in commands[0].thrusters) == pytest.approx(200.0 + 10 * 2.0 * 0.1)
+    assert [a.t for a in bus.published[keys.CLOCK_ACK]] == [0.0, 0.1]
+
+
+def test_lost_reference_holds_the_pose_where_it_was_lost(recording):
+    bus, node = recording
+    bus.deliver(keys.reference(V), Reference(t=0.0, north=50.0, east=0.0, psi=0.0))
+    for k in range(16):
+        t = round(0.1 * k, 1)
+        bus.deliver(keys.nav(V), nav_at(t, north=3.0))
+        bus.tick(t)
+    assert events(bus) == [Mode.TRACK.value, Mode.HOLD.value]
+    hold_from = next(e.t for e in bus.published[keys.event(V)] if e.message == Mode.HOLD.value)
+    assert hold_from == pytest.approx(1.1)  # the first tick at which the reference is more than 1 s old
+    assert node.mode is Mode.HOLD
+    # Held where it is (3 m north): only the integral, wound to its 150 N limit while 47 m short of
+    # the reference, still pushes.
+    np.testing.assert_allclose(node.allocation.achieved_tau, [150.0, 0.0, 0.0], atol=1e-9)
+
+
+def test_lost_navigation_holds_without_acting_on_a_stale_velocity(recording):
+    bus, node = recording
+    bus.deliver(keys.nav(V), Nav(t=0.0, north=1.0, east=2.0, psi=0.5, u=1.0, v=0.0, r=0.0))
+    bus.deliver(keys.nav(V), Nav(t=0.1, north=9.0, east=9.0, psi=0.0, u=0.0, v=0.0, r=0.0, valid=False))
+    for k in range(13):
+        t = round(0.1 * k, 1)
+        bus.deliver(keys.reference(V), Reference(t=t, north=1.0, east=2.0, psi=0.5))
+        bus.tick(t)
+    assert events(bus) == [Mode.TRACK.value, Mode.HOLD_NO_NAV.value]
+    assert bus.published[keys.event(V)][-1].level == "warning"
+    # Held at the last pose as if at rest there: the stale 1 m/s would otherwise brake with -1000 N forever.
+    np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)
+
+
+def test_no_command_before_the_first_navigation(recording):
+    bus, node = recording
+    bus.tick(0.0)
+    assert bus.published[keys.actuators_cmd(V)] == [] and node.mode is None
+
+
+def test_closed_loop_over_the_bus_holds_after_the_reference_stops(bus):
+    """Simulator and node on one loopback session at time scale 'max': a smooth 5 m move ahead,
+    sampled for 20 s, then no reference; the node announces the hold and the vessel stays put."""
+    sim = Simulator({V: SimState()}, bus=bus, time_scale="max")
+    node = ControlNode(bus, V)
+    received: list[Event] = []
+    bus.subscribe(keys.event(V), Event, lambda _k, e: received.append(e))
+    navs: dict[float, Nav] = {}
+    bus.subscribe(keys.nav(V), Nav, lambda _k, nav: navs.__setitem__(round(nav.t, 1), nav))
+
+    move = PoseSequence([(0.0, 0.0, 0.0), (5.0, 0.0, 0.0)], [15.0])
+
+    def reference(_key, clock: Clock) -> None:
+        if clock.t < 20.0:
+            sp = move.sample(clock.t)
+            bus.publish(keys.reference(V), Reference(t=clock.t, north=sp.eta[0], east=sp.eta[1], psi=sp.eta[2],
+                                                     u=sp.nu[0], v=sp.nu[1], r=sp.nu[2], u_dot=sp.nu_dot[0],
+                                                     v_dot=sp.nu_dot[1], r_dot=sp.nu_dot[2]))
+
+    bus.subscribe(keys.CLOCK, Clock, reference)
+    node_joined = threading.Event()
+    bus.subscribe(keys.CLOCK_ACK, ClockAck, lambda _k, ack: node_joined.set())
+    sim.step()  # the first tick: the node acts and joins the lockstep
+    wait_for(node_joined.is_set, what="the node's first ack")
+    runner = threading.Thread(target=sim.run_for, args=(40.0,))
+    runner.start()
+    runner.join(timeout=60)
+    node.close()
+    assert not runner.is_alive()
+    assert [e.message for e in received][-2:] == [Mode.TRACK.value, Mode.HOLD.value]
+    # The last reference is stamped 19.9 s; the first tick at which it is more than 1 s old is 21.0 s.
+    assert received[-1].t == pytest.approx(21.0)
+    track_end, held = navs[20.0], navs[21.0]
+    # Tracking overshoots by ~0.9 m where the reference starts to brake: both azimuths must turn 180
+    # degrees at 35 deg/s to push astern, and coast meanwhile (control.allocation, rate limit).
+    assert track_end.north == pytest.approx(5.0, abs=1.0)
+    drift = [math.hypot(nav.north - held.north, nav.east - held.east) for t, nav in navs.items() if t >= 21.0]
+    print(f"at 20 s {track_end.north:.2f} m north; held at {held.north:.2f} m; largest drift {max(drift):.2f} m")
+    assert max(drift) < 0.6
