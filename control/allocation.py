@@ -33,8 +33,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from control.angles import wrap_angle
 from control.config import FORCE_EPS_N, LOOP_PERIOD_S
+from vessel.angles import wrap_angle
 from vessel.params import PARAMS, VesselParams
 from vessel.thrusters import tau_from_thrusters
 

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from control.angles import wrap_angle
 from control.config import LOOP_PERIOD_S, PAPER_E_GAINS, DPGains
+from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix, rotation
 from vessel.params import PARAMS, VesselParams
 

@@ -9,8 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from control.allocation import Allocation, allocate, saturate
-from control.angles import wrap_angle
 from control.config import LOOP_PERIOD_S
+from vessel.angles import wrap_angle
 from vessel.params import PARAMS
 from vessel.thrusters import tau_from_thrusters
 

@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 
-from control.angles import wrap_angle
 from control.dp import DPController, Setpoint
 from control.reference import four_corner
+from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix
 from vessel.wind import wind_ne_from
 
