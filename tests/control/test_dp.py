@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from control.dp import DPController, Setpoint
 from control.reference import four_corner
@@ -26,9 +27,10 @@ def test_station_keeping_in_3_m_s_wind_from_45_deg_off_the_bow(closed_loop):
     assert np.degrees(heading_error.max()) < 3.0
 
 
-def test_four_corner_rms_position_error_below_half_a_metre(closed_loop):
+@pytest.mark.parametrize("wind_speed", [0.0, 3.0])
+def test_four_corner_rms_position_error_below_half_a_metre(closed_loop, wind_speed):
     reference = four_corner()
-    run = closed_loop(reference.sample, reference.duration + 20.0)
+    run = closed_loop(reference.sample, reference.duration + 20.0, wind_ne=wind_ne_from(wind_speed, math.radians(45.0)))
     error = np.hypot(*(run.eta[:, :2] - run.eta_d[:, :2]).T)
     rms = math.sqrt(np.mean(error**2))
     heading_error = np.degrees(np.abs(wrap_angle(run.eta[:, 2] - run.eta_d[:, 2])))
