@@ -72,13 +72,12 @@ class ControlNode:
         if clock.t + EPS_S < self._next_tick:
             return
         self._next_tick = clock.t + LOOP_PERIOD_S
-        command = self.step(clock.t)
-        if command is not None:
-            self.bus.publish(keys.actuators_cmd(self.vessel), command)
+        self.step(clock.t)
         self.bus.publish(keys.CLOCK_ACK, ClockAck(participant=self.participant, t=clock.t, period=LOOP_PERIOD_S))
 
     def step(self, now: float) -> ActuatorCmd | None:
-        """One control period at bus time `now`: None until the first navigation arrives."""
+        """One control period at bus time `now`: publishes and returns the command (none until the
+        first navigation arrives)."""
         with self._lock:
             nav, reference = self._nav, self._reference
         if nav is None:
@@ -99,8 +98,10 @@ class ControlNode:
             nu_dot=np.array([reference.u_dot, reference.v_dot, reference.r_dot]))
         tau = self.controller.calc_tau_from_tracking_error(eta, nu, setpoint, LOOP_PERIOD_S)
         self.allocation = allocate(tau, self.allocation, LOOP_PERIOD_S)
-        return ActuatorCmd(t=now, source=SOURCE, thrusters=tuple(
+        command = ActuatorCmd(t=now, source=SOURCE, thrusters=tuple(
             ThrusterCommand(force=f, azimuth=a) for f, a in zip(self.allocation.force, self.allocation.azimuth)))
+        self.bus.publish(keys.actuators_cmd(self.vessel), command)
+        return command
 
     def _enter(self, mode: Mode, now: float, eta: np.ndarray) -> None:
         self.mode = mode
