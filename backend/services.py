@@ -1,16 +1,24 @@
-"""What the API talks to, opened once per server: the bus, the telemetry cache, the simulator's
-control channel and, in the embedded default, the simulator itself."""
+"""What the API talks to, opened once per server: the bus, the harbour map, the telemetry cache
+and its WebSocket fan-out, the simulator's control channel and, in the embedded default, the
+vessel side itself (simulator and DP control node) in this process."""
 
 from __future__ import annotations
 
+import asyncio
+import json
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from bus import keys
-from bus.messages import GetClock, SimReply, SimRequest
-from bus.session import Bus, BusConfig
+from backend.broadcast import Broadcaster
 from backend.core.config import Settings
 from backend.telemetry import Telemetry
+from backend.views import vessel_state
+from bus import keys
+from bus.messages import SimReply, SimRequest
+from bus.session import Bus, BusConfig
+from control.node import ControlNode
+from maps.harbour import HarbourMap
+from maps.loader import load_map
 from sim.plant import SimState
 from sim.simulator import Simulator
 
@@ -27,18 +35,42 @@ class SimUnavailable(RuntimeError):
 class Services:
     settings: Settings
     bus: Bus
+    harbour: HarbourMap
     telemetry: Telemetry
-    simulator: Simulator | None
+    broadcaster: Broadcaster
+    simulator: Simulator | None = None
+    control_nodes: list[ControlNode] = field(default_factory=list)
 
     @classmethod
     def open(cls, settings: Settings, bus_config: BusConfig | None = None) -> "Services":
+        """Open everything; call from within the server's event loop."""
+        harbour = load_map(settings.map)
         bus = Bus(bus_config or BusConfig.from_env())
-        simulator = None
+        services = cls(settings, bus, harbour, Telemetry(bus, settings.vessels),
+                       Broadcaster(asyncio.get_running_loop()))
+        services.telemetry.listeners.append(services._broadcast)
         if settings.embedded_sim:
-            simulator = Simulator({v: SimState() for v in settings.vessels}, bus=bus,
-                                  time_scale=settings.time_scale)
-            simulator.start()
-        return cls(settings, bus, Telemetry(bus, settings.vessels), simulator)
+            services._start_vessel_side()
+        return services
+
+    def _start_vessel_side(self) -> None:
+        """The embedded default: the simulator and, per vessel, the DP node that would run aboard."""
+        start = self.start_berth()
+        self.simulator = Simulator({v: SimState(eta=start.eta) for v in self.settings.vessels}, bus=self.bus,
+                                   time_scale=self.settings.time_scale)
+        self.control_nodes = [ControlNode(self.bus, v) for v in self.settings.vessels]
+        self.simulator.start()
+
+    def start_berth(self):
+        """Where vessels start: the map's first berth (Brattøra: Paper H's start pose)."""
+        return next(iter(self.harbour.berths.values()))
+
+    def _broadcast(self, vessel: str, kind: str, message) -> None:
+        if kind == "nav":
+            state = vessel_state(vessel, self.telemetry, self.harbour)
+            self.broadcaster.publish(vessel, json.dumps({"type": "state", **state.model_dump()}))
+        else:
+            self.broadcaster.publish(vessel, json.dumps({"type": kind, **message.model_dump()}))
 
     def sim_request(self, request) -> SimReply:
         """Send one control request to the simulator, wherever it runs."""
@@ -49,10 +81,9 @@ class Services:
             raise SimUnavailable(f"The simulator did not answer within {SIM_REQUEST_TIMEOUT_S:g} s; "
                                  "is it running?") from error
 
-    def clock(self):
-        return self.sim_request(GetClock()).clock
-
     def close(self) -> None:
+        for node in self.control_nodes:
+            node.close()
         if self.simulator is not None:
             self.simulator.stop()
         self.bus.close()

@@ -1,14 +1,21 @@
-"""The latest of everything the bus says, per vessel: what the REST state endpoint and (later) the
-WebSocket read. Written from the bus's threads, read from the server's; each update replaces a
-whole immutable message, so readers never see half of one."""
+"""The latest of everything the bus says, per vessel: what the REST state endpoint and the
+WebSocket stream read. Written from the bus's threads, read from the server's; each update
+replaces a whole immutable message, so readers never see half of one. Listeners hear every
+update, on the bus's thread, and must return quickly."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
+
+from pydantic import BaseModel
 
 from bus import keys
-from bus.messages import ActuatorState, Clock, Nav, Wind
+from bus.messages import ActuatorState, Clock, Event, Nav, Wind
 from bus.session import Bus
+
+Listener = Callable[[str, str, BaseModel], None]
+"""listener(vessel, kind, message), kind one of 'nav', 'event'."""
 
 
 @dataclass
@@ -22,16 +29,27 @@ class Telemetry:
         self.vessels: dict[str, VesselTelemetry] = {v: VesselTelemetry() for v in vessels}
         self.clock: Clock | None = None
         self.wind: Wind | None = None
+        self.listeners: list[Listener] = []
         bus.subscribe(f"{keys.ROOT}/*/nav", Nav, self._on_nav)
         bus.subscribe(f"{keys.ROOT}/*/actuators/state", ActuatorState, self._on_actuators)
+        bus.subscribe(f"{keys.ROOT}/*/event", Event, self._on_event)
         bus.subscribe(keys.CLOCK, Clock, lambda _key, clock: setattr(self, "clock", clock))
         bus.subscribe(keys.WIND, Wind, lambda _key, wind: setattr(self, "wind", wind))
 
     def _vessel(self, key: str) -> VesselTelemetry:
         return self.vessels.setdefault(keys.vessel_of(key), VesselTelemetry())
 
+    def _notify(self, key: str, kind: str, message: BaseModel) -> None:
+        vessel = keys.vessel_of(key)
+        for listener in self.listeners:
+            listener(vessel, kind, message)
+
     def _on_nav(self, key: str, nav: Nav) -> None:
         self._vessel(key).nav = nav
+        self._notify(key, "nav", nav)
 
     def _on_actuators(self, key: str, state: ActuatorState) -> None:
         self._vessel(key).actuators = state
+
+    def _on_event(self, key: str, event: Event) -> None:
+        self._notify(key, "event", event)

@@ -7,7 +7,7 @@ from contextlib import asynccontextmanager
 from fastapi import APIRouter, FastAPI
 
 from backend.api import errors
-from backend.api.routes import health, sim, vessels
+from backend.api.routes import health, sim, telemetry, vessels
 from backend.core.config import Settings
 from backend.services import Services
 from bus.session import BusConfig
@@ -31,7 +31,7 @@ def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastA
                   lifespan=lifespan)
     app.state.settings = settings
     api = APIRouter(prefix=API_PREFIX)
-    for module in (health, vessels, sim):
+    for module in (health, vessels, sim, telemetry):
         api.include_router(module.router)
     app.include_router(api)
     errors.install(app)

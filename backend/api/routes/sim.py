@@ -8,8 +8,10 @@ import math
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
-from backend.api.schemas import ClockPublic, SimReset, TimeScaleUpdate, WindPublic, heading_deg_from
+from backend.api.schemas import ClockPublic, SimReset, TimeScaleUpdate, WindPublic
+from backend.views import wind_public
 from bus.messages import GetClock, ResetVessel, SetTimeScale, SetWind, SimReply
+from vessel.footprint import footprint_ned
 
 router = APIRouter(prefix="/sim", tags=["sim"])
 
@@ -38,22 +40,32 @@ def set_time_scale(body: TimeScaleUpdate, services: ServicesDep, _role: CurrentO
 
 @router.get("/wind", response_model=WindPublic)
 def get_wind(services: ServicesDep, _role: CurrentObserver) -> WindPublic:
-    w = services.sim_request(GetClock()).wind
-    return WindPublic(speed=w.speed, from_deg=heading_deg_from(w.from_angle), gust_std=w.gust_std)
+    return wind_public(services.sim_request(GetClock()).wind)
 
 
 @router.put("/wind", response_model=WindPublic)
 def set_wind(body: WindPublic, services: ServicesDep, _role: CurrentOperator) -> WindPublic:
-    w = _checked(services.sim_request(SetWind(speed=body.speed, from_angle=math.radians(body.from_deg),
-                                              gust_std=body.gust_std))).wind
-    return WindPublic(speed=w.speed, from_deg=heading_deg_from(w.from_angle), gust_std=w.gust_std)
+    request = SetWind(speed=body.speed, from_angle=math.radians(body.from_deg), gust_std=body.gust_std)
+    return wind_public(_checked(services.sim_request(request)).wind)
 
 
 @router.post("/reset", response_model=ClockPublic)
 def reset(body: SimReset, services: ServicesDep, _role: CurrentOperator) -> ClockPublic:
-    """Put a vessel at rest at a pose (or, with maps, a berth), thrusters idle."""
+    """Put a vessel at rest at a pose or a berth of the map, thrusters idle."""
+    harbour = services.harbour
+    if body.vessel not in services.telemetry.vessels:
+        raise HTTPException(status.HTTP_404_NOT_FOUND,
+                            f"Unknown vessel '{body.vessel}'; GET /api/v1/vessels lists the known ones.")
     if body.berth is not None:
-        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, "Reset to a berth needs the harbour maps.")
-    pose = body.pose
-    return _clock(_checked(services.sim_request(
-        ResetVessel(vessel=body.vessel, north=pose.north, east=pose.east, psi=pose.psi))))
+        berth = harbour.berths.get(body.berth)
+        if berth is None:
+            raise HTTPException(status.HTTP_404_NOT_FOUND, f"Unknown berth '{body.berth}' on map '{harbour.id}'; "
+                                f"known: {', '.join(harbour.berths)}.")
+        north, east, psi = berth.north, berth.east, berth.psi
+    else:
+        north, east, psi = body.pose.north, body.pose.east, body.pose.psi
+        if not harbour.is_in_water(footprint_ned(north, east, psi)):
+            raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT,
+                                f"The pose ({north:g}, {east:g}) puts the hull on land or outside map "
+                                f"'{harbour.id}'; choose a pose in water.")
+    return _clock(_checked(services.sim_request(ResetVessel(vessel=body.vessel, north=north, east=east, psi=psi))))

@@ -1,11 +1,10 @@
 from __future__ import annotations
 
-import math
-
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver, ServicesDep
-from backend.api.schemas import PosePublic, ThrusterPublic, Velocity, VesselState, WindPublic, heading_deg_from
+from backend.api.schemas import VesselState
+from backend.views import vessel_state
 
 router = APIRouter(prefix="/vessels", tags=["vessels"])
 
@@ -18,25 +17,13 @@ def list_vessels(services: ServicesDep, _role: CurrentObserver) -> list[str]:
 
 @router.get("/{vessel_id}/state", response_model=VesselState,
             responses={404: {"description": "Unknown vessel"}, 503: {"description": "No navigation yet"}})
-def vessel_state(vessel_id: str, services: ServicesDep, _role: CurrentObserver) -> VesselState:
+def get_vessel_state(vessel_id: str, services: ServicesDep, _role: CurrentObserver) -> VesselState:
     """The latest navigation, thruster state and wind heard on the bus."""
-    telemetry = services.telemetry.vessels.get(vessel_id)
-    if telemetry is None:
+    if vessel_id not in services.telemetry.vessels:
         raise HTTPException(status.HTTP_404_NOT_FOUND,
                             f"Unknown vessel '{vessel_id}'; GET /api/v1/vessels lists the known ones.")
-    nav, actuators = telemetry.nav, telemetry.actuators
-    if nav is None:
+    state = vessel_state(vessel_id, services.telemetry, services.harbour)
+    if state is None:
         raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE,
                             f"No navigation from '{vessel_id}' has arrived yet; try again in a second.")
-    wind = services.telemetry.wind
-    return VesselState(
-        t=nav.t,
-        pose=PosePublic(north=nav.north, east=nav.east, heading_deg=heading_deg_from(nav.psi)),
-        velocity=Velocity(u=nav.u, v=nav.v, r_deg_s=math.degrees(nav.r)),
-        thrusters=[ThrusterPublic(azimuth_deg=heading_deg_from(th.azimuth), force_n=th.force, rpm=th.rpm)
-                   for th in (actuators.thrusters if actuators else ())],
-        mode="idle",
-        mission=None,
-        wind=None if wind is None else WindPublic(speed=wind.speed, from_deg=heading_deg_from(wind.from_angle),
-                                                  gust_std=wind.gust_std),
-    )
+    return state

@@ -4,6 +4,8 @@ import time
 
 import pytest
 
+from tests.utils.waiting import wait_for
+
 
 def test_get_clock_advances(client, observer):
     first = client.get("/api/v1/sim", headers=observer).json()
@@ -62,11 +64,28 @@ def test_reset_with_nan_pose_changes_nothing(client, operator, observer):
 
 @pytest.mark.parametrize("body, status, detail", [
     ({"vessel": "milliampere"}, 422, "Invalid the request body: give exactly one of 'pose' or 'berth'."),
-    ({"vessel": "nope", "pose": {"north": 0, "east": 0, "heading_deg": 0}}, 422,
-     "Unknown vessel 'nope'; known: milliampere."),
+    ({"vessel": "nope", "pose": {"north": 80, "east": -10, "heading_deg": 0}}, 404,
+     "Unknown vessel 'nope'; GET /api/v1/vessels lists the known ones."),
+    ({"vessel": "milliampere", "pose": {"north": 0, "east": 0, "heading_deg": 0}}, 422,
+     "The pose (0, 0) puts the hull on land or outside map 'brattora'; choose a pose in water."),
+    ({"vessel": "milliampere", "berth": "atlantis"}, 404,
+     "Unknown berth 'atlantis' on map 'brattora'; known: brattora_quay, breakwater_quay."),
     ({"vessel": "milliampere", "pose": {"north": "here", "east": 0, "heading_deg": 0}}, 422,
      "Invalid pose.north: input should be a valid number, unable to parse string as a number."),
 ])
-def test_reset_invalid(client, operator, body, status, detail):
+def test_reset_invalid(client, operator, observer, body, status, detail):
+    before = client.get("/api/v1/sim", headers=observer).json()
     response = client.post("/api/v1/sim/reset", json=body, headers=operator)
     assert response.status_code == status and response.json() == {"detail": detail}
+    assert client.get("/api/v1/vessels/milliampere/state", headers=observer).json()["pose"]["north"] == \
+        pytest.approx(24.0, abs=0.5)  # still near the start berth: nothing moved it
+    assert client.get("/api/v1/sim", headers=observer).json()["t"] >= before["t"]
+
+
+def test_reset_to_a_berth(client, operator, observer):
+    assert client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "berth": "breakwater_quay"},
+                       headers=operator).status_code == 200
+    state = wait_for(lambda: (s := client.get("/api/v1/vessels/milliampere/state", headers=observer).json())
+                     ["pose"]["east"] < -70 and s, what="the vessel at the breakwater berth")
+    assert state["pose"]["north"] == pytest.approx(51.71, abs=0.05)
+    assert state["pose"]["heading_deg"] == pytest.approx(138.7, abs=0.5)

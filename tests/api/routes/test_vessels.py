@@ -11,16 +11,20 @@ def test_list_vessels(client, observer):
 
 
 def test_vessel_state_comes_from_the_bus(client, observer, operator):
-    reset = {"vessel": "milliampere", "pose": {"north": 12.0, "east": -3.0, "heading_deg": -90.0}}
+    reset = {"vessel": "milliampere", "pose": {"north": 80.0, "east": -10.0, "heading_deg": -135.0}}
     assert client.post("/api/v1/sim/reset", json=reset, headers=operator).status_code == 200
 
     def moved():
         r = client.get("/api/v1/vessels/milliampere/state", headers=observer)
-        return r.json() if r.status_code == 200 and r.json()["pose"]["north"] == 12.0 else None
+        return r.json() if r.status_code == 200 and abs(r.json()["pose"]["north"] - 80.0) < 0.05 else None
 
     state = wait_for(moved, what="the reset pose on the bus")
-    assert state["pose"] == {"north": 12.0, "east": -3.0, "heading_deg": pytest.approx(270.0), "lat": None, "lon": None}
-    assert state["velocity"] == {"u": 0.0, "v": 0.0, "r_deg_s": 0.0}
+    pose = state["pose"]
+    assert pose["east"] == pytest.approx(-10.0, abs=0.05) and pose["heading_deg"] == pytest.approx(225.0, abs=0.5)
+    # 80 m north and 10 m west of the map origin at 63.44 N, 10.40 E
+    assert pose["lat"] == pytest.approx(63.44 + 80.0 / 111_600, abs=2e-6)
+    assert pose["lon"] == pytest.approx(10.40 - 10.0 / 49_900, abs=5e-6)
+    assert abs(state["velocity"]["u"]) < 0.1  # the DP node holds the reset pose
     assert len(state["thrusters"]) == 2 and state["mode"] == "idle" and state["mission"] is None
     assert state["t"] > 0
 

@@ -1,0 +1,45 @@
+"""WebSocket telemetry (CONTRACT.md): `/api/v1/ws/telemetry?vessel={id}&token={token}` streams JSON
+messages `{"type", "t", ...}`: `state` at the navigation rate (10 Hz) and `event` as they happen.
+A browser cannot set headers on a WebSocket, so the token travels in the query."""
+
+from __future__ import annotations
+
+import json
+
+from fastapi import APIRouter, WebSocket, WebSocketDisconnect
+
+from backend.api.deps import role_of
+from backend.services import Services
+from backend.views import vessel_state
+
+router = APIRouter(prefix="/ws", tags=["telemetry"])
+
+CLOSE_UNAUTHORIZED, CLOSE_NOT_FOUND = 4401, 4404
+
+
+async def _refuse(websocket: WebSocket, code: int, detail: str) -> None:
+    await websocket.send_text(json.dumps({"type": "error", "t": None, "detail": detail}))
+    await websocket.close(code=code, reason=detail)
+
+
+@router.websocket("/telemetry")
+async def telemetry(websocket: WebSocket, vessel: str = "", token: str = "") -> None:
+    services: Services = websocket.app.state.services
+    await websocket.accept()
+    if not token or role_of(token, services) is None:
+        return await _refuse(websocket, CLOSE_UNAUTHORIZED, "A valid token is needed: add ?token=<token>.")
+    if vessel not in services.telemetry.vessels:
+        return await _refuse(websocket, CLOSE_NOT_FOUND,
+                             f"Unknown vessel '{vessel}'; GET /api/v1/vessels lists the known ones.")
+    client = services.broadcaster.connect(vessel)
+    try:
+        state = vessel_state(vessel, services.telemetry, services.harbour)
+        if state is not None:  # a first picture at once, not at the next tick
+            await websocket.send_text(json.dumps({"type": "state", **state.model_dump()}))
+        while (text := await client.next()) is not None:
+            await websocket.send_text(text)
+        await websocket.close(code=1008, reason="This client read too slowly and was dropped.")
+    except WebSocketDisconnect:
+        pass
+    finally:
+        services.broadcaster.disconnect(client)

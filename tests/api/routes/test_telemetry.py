@@ -1,0 +1,78 @@
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+
+import pytest
+from fastapi.testclient import TestClient
+from starlette.websockets import WebSocketDisconnect
+
+from backend.api.main import create_app
+from backend.broadcast import CLIENT_QUEUE, DROP_LIMIT, Broadcaster
+from backend.core.config import Settings
+from bus import keys
+from bus.messages import Event
+from tests.api.conftest import OBSERVER
+from tests.utils.network import loopback_endpoint, peer_config
+
+
+@pytest.fixture
+def real_time_client():
+    settings = Settings(operator_token="op", observer_token=OBSERVER, time_scale=1.0)
+    with TestClient(create_app(settings, peer_config(listen=loopback_endpoint()))) as client:
+        yield client
+
+
+def test_state_streams_at_10_hz_at_time_scale_1(real_time_client):
+    with real_time_client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        first = json.loads(ws.receive_text())
+        start, states = time.monotonic(), []
+        while time.monotonic() - start < 2.0:
+            message = json.loads(ws.receive_text())
+            if message["type"] == "state":
+                states.append(message)
+        rate = len(states) / (time.monotonic() - start)
+    assert first["type"] == "state" and set(first) >= {"t", "pose", "velocity", "thrusters", "mode", "wind"}
+    assert rate >= 9.0
+    assert all(b["t"] > a["t"] for a, b in zip(states, states[1:]))
+
+
+def test_events_reach_the_stream(client, operator):
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        client.app.state.services.bus.publish(keys.event("milliampere"), Event(
+            t=1.0, level="warning", source="test", message="Something to see."))
+        for _ in range(200):
+            message = json.loads(ws.receive_text())
+            if message["type"] == "event":
+                break
+    assert message == {"type": "event", "t": 1.0, "level": "warning", "source": "test", "message": "Something to see."}
+
+
+@pytest.mark.parametrize("query, code, detail", [
+    ("vessel=milliampere&token=guess", 4401, "A valid token is needed: add ?token=<token>."),
+    ("vessel=milliampere", 4401, "A valid token is needed: add ?token=<token>."),
+    (f"vessel=titanic&token={OBSERVER}", 4404, "Unknown vessel 'titanic'; GET /api/v1/vessels lists the known ones."),
+])
+def test_refused_connections_say_why(client, query, code, detail):
+    with client.websocket_connect(f"/api/v1/ws/telemetry?{query}") as ws:
+        assert json.loads(ws.receive_text()) == {"type": "error", "t": None, "detail": detail}
+        with pytest.raises(WebSocketDisconnect) as closed:
+            ws.receive_text()
+    assert closed.value.code == code
+
+
+def test_a_slow_client_is_decimated_not_waited_for():
+    async def scenario():
+        broadcaster = Broadcaster(asyncio.get_running_loop())
+        slow = broadcaster.connect("v")
+        for k in range(CLIENT_QUEUE * 3):
+            broadcaster.publish("v", str(k))
+        await asyncio.sleep(0)
+        assert len(slow.queue) == CLIENT_QUEUE and await slow.next() == str(CLIENT_QUEUE * 2)  # newest kept
+        for k in range(DROP_LIMIT + CLIENT_QUEUE + 1):
+            broadcaster.publish("v", str(k))
+        await asyncio.sleep(0)
+        assert await slow.next() is None  # dropped for never reading
+
+    asyncio.run(scenario())
