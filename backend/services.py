@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 from backend.broadcast import Broadcaster
 from backend.core.config import Settings
+from backend.db import Database, database_url
 from backend.telemetry import Telemetry
 from backend.views import vessel_state
 from bus import keys
@@ -38,6 +39,7 @@ class Services:
     harbour: HarbourMap
     telemetry: Telemetry
     broadcaster: Broadcaster
+    db: Database
     simulator: Simulator | None = None
     control_nodes: list[ControlNode] = field(default_factory=list)
 
@@ -46,9 +48,10 @@ class Services:
         """Open everything; call from within the server's event loop."""
         harbour = load_map(settings.map)
         bus = Bus(bus_config or BusConfig.from_env())
+        db = Database(database_url(settings.data_dir, settings.database_url))
         services = cls(settings, bus, harbour, Telemetry(bus, settings.vessels),
-                       Broadcaster(asyncio.get_running_loop()))
-        services.telemetry.listeners.append(services._broadcast)
+                       Broadcaster(asyncio.get_running_loop()), db)
+        services.telemetry.listeners += [services._broadcast, services._persist]
         if settings.embedded_sim:
             services._start_vessel_side()
         return services
@@ -72,6 +75,11 @@ class Services:
         else:
             self.broadcaster.publish(vessel, json.dumps({"type": kind, **message.model_dump()}))
 
+    def _persist(self, vessel: str, kind: str, message) -> None:
+        if kind == "event":
+            self.db.record_event(vessel=vessel, t=message.t, level=message.level, source=message.source,
+                                 message=message.message)
+
     def sim_request(self, request) -> SimReply:
         """Send one control request to the simulator, wherever it runs."""
         try:
@@ -87,3 +95,4 @@ class Services:
         if self.simulator is not None:
             self.simulator.stop()
         self.bus.close()
+        self.db.close()

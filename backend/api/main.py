@@ -5,9 +5,12 @@ from __future__ import annotations
 from contextlib import asynccontextmanager
 
 from fastapi import APIRouter, FastAPI
+from fastapi.middleware.cors import CORSMiddleware
 
 from backend.api import errors
-from backend.api.routes import health, sim, telemetry, vessels
+from backend.api.deps import role_of
+from backend.api.middleware import AuditLog, BodyLimit
+from backend.api.routes import audit, events, health, sim, telemetry, vessels
 from backend.core.config import Settings
 from backend.services import Services
 from bus.session import BusConfig
@@ -31,8 +34,20 @@ def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastA
                   lifespan=lifespan)
     app.state.settings = settings
     api = APIRouter(prefix=API_PREFIX)
-    for module in (health, vessels, sim, telemetry):
+    for module in (health, vessels, sim, telemetry, events, audit):
         api.include_router(module.router)
     app.include_router(api)
     errors.install(app)
+    # The last added is outermost: the audit log sees every command, even one refused for its size.
+    app.add_middleware(BodyLimit)
+    app.add_middleware(AuditLog, record=lambda **row: app.state.services.db.record_command(**row),
+                       role_of_token=lambda token: _role_name(token, app.state.services))
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
+                           allow_headers=["Authorization", "Content-Type"])
     return app
+
+
+def _role_name(token: str, services: Services) -> str:
+    role = role_of(token, services)
+    return role.value if role else "invalid"

@@ -4,6 +4,7 @@ angles in degrees at this edge only, in fields ending `_deg`."""
 from __future__ import annotations
 
 import math
+from datetime import datetime
 from typing import Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
@@ -106,3 +107,26 @@ class SimReset(Schema):
         if (self.pose is None) == (self.berth is None):
             raise ValueError("give exactly one of 'pose' or 'berth'")
         return self
+
+
+class EventPublic(Schema):
+    id: int
+    at: datetime = Field(description="wall-clock time it was recorded, UTC")
+    vessel: str
+    t: float = Field(description="bus time, s")
+    level: Literal["info", "warning", "error"]
+    source: str
+    message: str
+
+
+class AuditEntry(Schema):
+    id: int
+    at: datetime
+    role: Literal["operator", "observer", "invalid", "anonymous"]
+    client: str
+    method: str
+    path: str
+    body: str
+    status: int
+    accepted: bool
+    detail: str | None

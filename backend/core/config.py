@@ -25,6 +25,10 @@ class Settings(BaseSettings):
     operator_token: str | None = None
     observer_token: str | None = None
     data_dir: Path = Path("data")
+    database_url: str | None = None
+    """SQLAlchemy URL; default SQLite in data_dir. A PostgreSQL URL works unchanged."""
+    cors_origins: list[str] = []
+    """Origins allowed to call the API from a browser; none by default (CORS closed)."""
     viser_port: int = Field(8080, ge=1, le=65535)
     vessels: list[str] = [DEFAULT_VESSEL]
     embedded_sim: bool = True

@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from fastapi.testclient import TestClient
 
@@ -10,11 +12,17 @@ from tests.utils.network import loopback_endpoint, peer_config
 OPERATOR, OBSERVER = "operator-token", "observer-token"
 
 
+def embedded(data_dir: Path, **overrides) -> TestClient:
+    """The embedded default on its own loopback bus and data folder (enter it to start)."""
+    settings = Settings(operator_token=OPERATOR, observer_token=OBSERVER, data_dir=data_dir,
+                        **{"time_scale": 10.0, **overrides})
+    return TestClient(create_app(settings, peer_config(listen=loopback_endpoint())))
+
+
 @pytest.fixture
-def client():
-    """The embedded default on its own loopback bus, simulator running ten times real time."""
-    settings = Settings(operator_token=OPERATOR, observer_token=OBSERVER, time_scale=10.0)
-    with TestClient(create_app(settings, peer_config(listen=loopback_endpoint()))) as test_client:
+def client(tmp_path):
+    """The embedded default, simulator running ten times real time."""
+    with embedded(tmp_path) as test_client:
         yield test_client
 
 

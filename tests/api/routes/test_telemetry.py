@@ -5,22 +5,17 @@ import json
 import time
 
 import pytest
-from fastapi.testclient import TestClient
 from starlette.websockets import WebSocketDisconnect
 
-from backend.api.main import create_app
 from backend.broadcast import CLIENT_QUEUE, DROP_LIMIT, Broadcaster
-from backend.core.config import Settings
 from bus import keys
 from bus.messages import Event
-from tests.api.conftest import OBSERVER
-from tests.utils.network import loopback_endpoint, peer_config
+from tests.api.conftest import OBSERVER, embedded
 
 
 @pytest.fixture
-def real_time_client():
-    settings = Settings(operator_token="op", observer_token=OBSERVER, time_scale=1.0)
-    with TestClient(create_app(settings, peer_config(listen=loopback_endpoint()))) as client:
+def real_time_client(tmp_path):
+    with embedded(tmp_path, time_scale=1.0) as client:
         yield client
 
 

@@ -1,0 +1,131 @@
+"""Persistence: missions, their state transitions, events and the operator audit log.
+
+SQLAlchemy Core over SQLite by default (`<FERRY_DATA_DIR>/ferry.db`); a PostgreSQL URL in
+FERRY_DATABASE_URL works unchanged. Every write is its own transaction, committed before the call
+returns, so a crash loses nothing that was acknowledged.
+"""
+
+from __future__ import annotations
+
+import json
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from sqlalchemy import (JSON, Boolean, Column, DateTime, Float, Integer, MetaData, String, Table, Text,
+                        create_engine, event, insert, select, update)
+from sqlalchemy.engine import Engine
+
+BODY_LIMIT = 4096
+"""Choice: the audit log keeps at most this many characters of a command's body."""
+
+metadata = MetaData()
+
+audit = Table(
+    "audit", metadata,
+    Column("id", Integer, primary_key=True),
+    Column("at", DateTime(timezone=True), nullable=False),
+    Column("role", String(16), nullable=False),
+    Column("client", String(64), nullable=False),
+    Column("method", String(8), nullable=False),
+    Column("path", String(512), nullable=False),
+    Column("body", Text, nullable=False),
+    Column("status", Integer, nullable=False),
+    Column("accepted", Boolean, nullable=False),
+    Column("detail", Text),
+)
+
+events = Table(
+    "events", metadata,
+    Column("id", Integer, primary_key=True),
+    Column("at", DateTime(timezone=True), nullable=False),
+    Column("vessel", String(64), nullable=False),
+    Column("t", Float, nullable=False),
+    Column("level", String(16), nullable=False),
+    Column("source", String(64), nullable=False),
+    Column("message", Text, nullable=False),
+)
+
+missions = Table(
+    "missions", metadata,
+    Column("id", String(64), primary_key=True),
+    Column("vessel", String(64), nullable=False),
+    Column("kind", String(32), nullable=False),
+    Column("state", String(64), nullable=False),
+    Column("created_at", DateTime(timezone=True), nullable=False),
+    Column("updated_at", DateTime(timezone=True), nullable=False),
+    Column("document", JSON, nullable=False),
+)
+
+transitions = Table(
+    "transitions", metadata,
+    Column("id", Integer, primary_key=True),
+    Column("mission_id", String(64), nullable=False, index=True),
+    Column("state", String(64), nullable=False),
+    Column("entered_t", Float, nullable=False),
+    Column("left_t", Float),
+)
+
+
+def now() -> datetime:
+    return datetime.now(timezone.utc)
+
+
+def database_url(data_dir: Path, url: str | None) -> str:
+    if url:
+        return url
+    data_dir.mkdir(parents=True, exist_ok=True)
+    return f"sqlite:///{data_dir / 'ferry.db'}"
+
+
+class Database:
+    def __init__(self, url: str):
+        sqlite = url.startswith("sqlite")
+        self.engine: Engine = create_engine(url, connect_args={"check_same_thread": False} if sqlite else {})
+        if sqlite:
+            event.listen(self.engine, "connect", _sqlite_pragmas)
+        metadata.create_all(self.engine)
+
+    def record_command(self, *, role: str, client: str, method: str, path: str, body: str, status: int,
+                       detail: str | None) -> None:
+        self._insert(audit, at=now(), role=role, client=client, method=method, path=path,
+                     body=body[:BODY_LIMIT], status=status, accepted=status < 400, detail=detail)
+
+    def record_event(self, *, vessel: str, t: float, level: str, source: str, message: str) -> None:
+        self._insert(events, at=now(), vessel=vessel, t=t, level=level, source=source, message=message)
+
+    def save_mission(self, document: dict[str, Any]) -> None:
+        """Insert or replace a mission's public document (its id, vessel, kind and state inside)."""
+        row = dict(vessel=document["vessel"], kind=document["kind"], state=document["state"], updated_at=now(),
+                   document=json.loads(json.dumps(document)))
+        with self.engine.begin() as connection:
+            if connection.execute(update(missions).where(missions.c.id == document["id"]).values(**row)).rowcount == 0:
+                connection.execute(insert(missions).values(id=document["id"], created_at=row["updated_at"], **row))
+
+    def record_transition(self, mission_id: str, state: str, entered_t: float, left_t: float | None) -> None:
+        self._insert(transitions, mission_id=mission_id, state=state, entered_t=entered_t, left_t=left_t)
+
+    def rows(self, table: Table, limit: int = 100, **where) -> list[dict[str, Any]]:
+        """The newest `limit` rows of a table (newest first), filtered by equality on columns."""
+        order = missions.c.updated_at if table is missions else table.c.id
+        query = select(table).order_by(order.desc()).limit(limit)
+        for column, value in where.items():
+            if value is not None:
+                query = query.where(table.c[column] == value)
+        with self.engine.connect() as connection:
+            return [dict(row._mapping) for row in connection.execute(query)]
+
+    def close(self) -> None:
+        self.engine.dispose()
+
+    def _insert(self, table: Table, **values) -> None:
+        with self.engine.begin() as connection:
+            connection.execute(insert(table).values(**values))
+
+
+def _sqlite_pragmas(connection, _record) -> None:
+    # WAL: readers never block the writer; synchronous=NORMAL is still crash-safe in WAL mode.
+    cursor = connection.cursor()
+    cursor.execute("PRAGMA journal_mode=WAL")
+    cursor.execute("PRAGMA synchronous=NORMAL")
+    cursor.close()
