@@ -1,6 +1,7 @@
-# The distributed shape (ARCHITECTURE.md "Runtime shapes"): a Zenoh router, one simulator per
-# vessel and the backend, each a Zenoh client of the router. Same code as `make run`, other config.
-# A fleet grows by adding `sim-<vessel>` services (key expressions carry the vessel id).
+# The distributed shape (ARCHITECTURE.md "Runtime shapes"): a Zenoh router, per vessel a simulator
+# and the DP node that would run aboard, and the backend, each a Zenoh client of the router. Same
+# code as `make run`, other config. A fleet grows by adding `sim-<vessel>` and `control-<vessel>`
+# services (key expressions carry the vessel id).
 #
 #   FERRY_OPERATOR_TOKEN=... FERRY_OBSERVER_TOKEN=... docker compose up
 #
@@ -27,9 +28,13 @@ services:
     command: ["python", "-m", "sim", "--vessel", "milliampere", "--time-scale", "1",
               "--north", "24", "--east", "31", "--heading-deg", "-80"]
 
+  control-milliampere:
+    <<: *ferry-client
+    command: ["python", "-m", "control", "--vessel", "milliampere"]
+
   backend:
     <<: *ferry-client
-    depends_on: [zenohd, sim-milliampere]
+    depends_on: [zenohd, sim-milliampere, control-milliampere]
     command: ["python", "-m", "backend.run"]
     environment:
       <<: *client-env

@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 ROOT = "ferry"
+DEFAULT_VESSEL = "milliampere"
 TRAFFIC = f"{ROOT}/world/traffic"
 WIND = f"{ROOT}/world/wind"
 CLOCK = f"{ROOT}/sim/clock"

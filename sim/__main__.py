@@ -16,7 +16,8 @@ import threading
 import numpy as np
 
 from bus.session import Bus, BusConfig
-from sim.config import DEFAULT_VESSEL, GnssNoise, SimConfig
+from bus.keys import DEFAULT_VESSEL
+from sim.config import GnssNoise, SimConfig
 from sim.plant import SimState
 from vessel.angles import wrap_angle
 from sim.simulator import Simulator

@@ -23,8 +23,6 @@ dropped from the lockstep (with a warning) so a crashed controller cannot freeze
 MAX_TIME_SCALE = 1000.0
 """Choice: the largest numeric time scale; faster than this, ask for 'max'."""
 
-DEFAULT_VESSEL = "milliampere"
-
 
 @dataclass(frozen=True)
 class GnssNoise:

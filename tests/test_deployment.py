@@ -44,22 +44,31 @@ def test_dockerfile_copies_every_package():
         assert Path(ROOT / package).is_dir()
 
 
-def test_backend_and_simulator_as_separate_processes():
+def test_simulator_control_and_backend_as_separate_processes():
+    """The compose topology on loopback: the vessel side (simulator, DP node) and the backend in three
+    processes. The DP node holds the vessel against a wind set through the backend's API."""
     endpoint, port = loopback_endpoint(), free_port()
-    headers = {"Authorization": "Bearer obs"}
-    with component("sim", "--vessel", "milliampere", "--north", "7", env={"FERRY_ZENOH_LISTEN": endpoint}), \
-            component("backend.run", env={"FERRY_ZENOH_LISTEN": "", "FERRY_ZENOH_CONNECT": endpoint,
-                                          "FERRY_EMBEDDED_SIM": "false", "FERRY_PORT": str(port),
+    peer = {"FERRY_ZENOH_LISTEN": "", "FERRY_ZENOH_CONNECT": endpoint}
+    with component("sim", "--vessel", "milliampere", "--north", "80", "--east", "-10", "--time-scale", "10",
+                   env={"FERRY_ZENOH_LISTEN": endpoint}), \
+            component("control", "--vessel", "milliampere", env=peer), \
+            component("backend.run", env={**peer, "FERRY_EMBEDDED_SIM": "false", "FERRY_PORT": str(port),
                                           "FERRY_OPERATOR_TOKEN": "op", "FERRY_OBSERVER_TOKEN": "obs"}):
         url = f"http://127.0.0.1:{port}/api/v1"
 
         def state():
             try:
-                response = httpx.get(f"{url}/vessels/milliampere/state", headers=headers, timeout=1.0)
+                response = httpx.get(f"{url}/vessels/milliampere/state", headers={"Authorization": "Bearer obs"},
+                                     timeout=1.0)
             except httpx.TransportError:
                 return None
             return response.json() if response.status_code == 200 else None
 
-        assert wait_for(state, timeout_s=30, what="state via the backend")["pose"]["north"] == 7.0
-        clock = httpx.get(f"{url}/sim", headers=headers).json()
-        assert clock["time_scale"] == 1.0 and clock["running"] is True
+        assert wait_for(state, timeout_s=30, what="state via the backend")["pose"]["north"] == 80.0
+        wind = httpx.put(f"{url}/sim/wind", json={"speed": 5.0, "from_deg": 90.0},
+                         headers={"Authorization": "Bearer op"})
+        assert wind.status_code == 200
+        t0 = state()["t"]
+        held = wait_for(lambda: (s := state()) and s["t"] > t0 + 30.0 and s, timeout_s=30, what="30 s of sim time")
+        assert abs(held["pose"]["north"] - 80.0) < 1.0 and abs(held["pose"]["east"] + 10.0) < 1.0
+        assert sum(th["force_n"] for th in held["thrusters"]) > 20.0  # pushing against the wind

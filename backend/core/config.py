@@ -12,7 +12,7 @@ from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from bus.messages import TimeScale
-from sim.config import DEFAULT_VESSEL
+from bus.keys import DEFAULT_VESSEL
 
 
 class Settings(BaseSettings):
