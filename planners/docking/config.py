@@ -1,0 +1,85 @@
+"""Every parameter of the docking planner in one place: the thesis's values, cited, and the values
+chosen here, each marked as a choice."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class DockingWeights:
+    """Stage-cost weights, Paper G eq. (11) and Table 2."""
+
+    q_xy: float = 1.0                        # pseudo-Huber position cost, Table 2
+    q_psi: float = 20.0                      # heading cost, Table 2
+    delta_m: float = 10.0                    # pseudo-Huber slope and Gaussian width δ, m, Table 2 (Paper E eq. 3)
+    Q: tuple[float, float, float] = (0.0, 200.0, 100.0)  # on [u, v, r]², Table 2
+    R: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)  # on the scaled forces, Table 2
+    k_s: float = 1.0e3                       # every slack weight, Paper E §3.1
+
+
+@dataclass(frozen=True)
+class Transcription:
+    """Direct collocation, Paper G §III-C and Table 2."""
+
+    horizon_s: float = 120.0
+    intervals: int = 60
+    degree: int = 3                          # Legendre collocation polynomials
+
+    @property
+    def step_s(self) -> float:
+        return self.horizon_s / self.intervals
+
+
+INERTIA_SCALE = (2.5, 2.5, 5.0)
+"""S in the planning model (S M) nu_dot = ..., Paper E eq. (A.10): sluggish, conservative plans."""
+
+SPEED_LIMITS = np.array([1.0, 1.0, math.radians(5.0)])
+"""|u|, |v| <= 1 m/s and |r| <= 5 deg/s, Paper E §3.3."""
+
+FORCE_SCALE_N = 2389.657
+"""Choice, following Paper E eq. (2): R acts on the thruster forces divided by the surge inertia m11
+(Pedersen 2019), which G's Table 2 (R = I) leaves implicit. With raw newtons R = I would outweigh every
+other term a thousandfold; with f/m11 a full 500 N push costs 0.04 a second, so the plan uses thrust
+freely within |f| <= f_max and the velocity limits, as in Paper E's trials."""
+
+HALF_PLANES = 8
+"""K, the convex set's rows kept for the OCP (a fixed NLP size), Paper G Table 2."""
+
+SIGMA = np.eye(2)
+"""The expansion ellipse Σ, Paper G Table 2."""
+
+REPLAN_PERIOD_S = 10.0
+"""Paper G §V-A and Paper E §4: replan at 0.1 Hz; the loop allows down to MIN_REPLAN_PERIOD_S."""
+
+MIN_REPLAN_PERIOD_S = 1.0
+"""Choice (issue 6): the fastest replanning the loop accepts."""
+
+INACTIVE_ROW_B_M = 1.0
+"""Choice: a set with fewer than K rows is padded with 0ᵀp <= 1, which no pose can violate."""
+
+GOAL_TOLERANCE = (0.1, math.radians(1.0))
+"""Choice: a plan whose end lies within 0.1 m and 1 deg of the goal reaches it (EXACT); else APPROXIMATE."""
+
+SLACK_TOLERANCE = 1e-3
+"""Choice: slack beyond this (m or fraction of a limit) on a planned node means a constraint is bent."""
+
+SOLVER_TIME_LIMIT_S = 5.0
+"""Choice: Ipopt gives up after this much CPU time (TIMEOUT), so an impossible query never hangs."""
+
+MAX_ITERATIONS = 1000
+"""Choice: Ipopt's iteration limit for a cold start (its default is 3000)."""
+
+WARM_MU_INIT = 1e-6
+"""Initial barrier for warm starts, as in Paper F §IV-B: a shifted solution is already near-optimal,
+so a small barrier keeps Ipopt from pushing it back into the interior. Cold starts keep Ipopt's default."""
+
+WARM_BOUND_PUSH = 1e-9
+"""Choice: how far Ipopt may move a warm-start point and its multipliers off their bounds."""
+
+MUMPS_OPTIONS = {"mumps_pivot_order": 5, "mumps_scaling": 0}
+"""Choice, measured in bench/docking.py: METIS ordering and no MUMPS scaling factor the KKT system
+of this banded OCP fastest."""

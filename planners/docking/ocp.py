@@ -1,0 +1,240 @@
+"""The docking optimal-control problem, Paper G eqs. (10)-(13) with Paper E's planning model.
+
+    DockingOCP(weights, transcription).solve(x0, goal, A, b, warm=None, shift=0) -> OcpSolution
+
+    min  ∫ q_xy c_xy(η) + q_ψ c_ψ(η) + νᵀQν + uᵀRu + k_sᵀ s  dt     over t0 .. t0 + T     (10a), (11)
+    s.t. ẋ = f(x, u)                                                planning model        (10b)
+         A (R(ψ) p_i + p) <= b + s_set,  every footprint corner p_i   the convex set         (10c), (8)
+         |ν| <= ν_max (1 + s_speed),  |F_j| <= f_max,  s >= 0                              (10c), (10d)
+         x(t0) = x0                                                  the measured state    (10e)
+
+Parameters (units, sources):
+    x0 = [north, east, ψ, u, v, r]   m, m, rad, m/s, m/s, rad/s   measured state (Paper G eq. 10e)
+    goal = η_d = [north, east, ψ]    m, m, rad                     docking pose
+    A (K, 2), b (K,)                 unit normals, m               the convex set, K = 8 (Paper G Table 2)
+    f(x, u): vessel.kinetics with inertia S M, S = diag(2.5, 2.5, 5) (Paper E eq. A.10), without wind
+    u = [f1x, f1y, f2x, f2y] / f_max the thrusters' force components (Paper E §3.1), fore thruster first
+    weights, T = 120 s, N = 60, d = 3: planners/docking/config.py (Paper G Table 2)
+
+The model is the repository's one identified model, coupled, times S, rather than Paper E's
+diagonalised copy (eqs. A.6-A.8): one model, and the coupling the paper lists as missing comes free.
+Like Paper E's, it has no wind load: the planner does not know the wind, the DP controller's integral
+action takes it.
+
+The solver is built once; every solve only sets the parameters. Warm starts reuse the previous
+primal and dual solution shifted by whole intervals, with a small initial barrier.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from planners.docking import config
+from planners.docking.config import DockingWeights, Transcription
+from vessel.footprint import footprint_body
+from vessel.kinetics import eta_dot, nu_dot
+from vessel.ops import CASADI
+from vessel.params import PARAMS
+from vessel.thrusters import thrust_matrix
+
+NX, NU, NS = 6, 4, 2  # states, inputs, slacks per node (convex set, speed)
+
+
+@dataclass(frozen=True)
+class OcpSolution:
+    """One solve: the samples at every node and collocation point, and what a warm start needs."""
+
+    t: np.ndarray          # (4N+1,) s from t0: nodes and collocation points in time order
+    x: np.ndarray          # (4N+1, 6) [η, ν]
+    x_dot: np.ndarray      # (4N+1, 6) the planning model's derivative there
+    forces: np.ndarray     # (4N+1, 4) N, the input of each sample's interval (held at the end)
+    cost: float
+    max_slack: float       # largest slack on any node after the first: > 0 means a bent constraint
+    return_status: str     # Ipopt's
+    success: bool
+    iterations: int
+    w: np.ndarray          # primal solution
+    lam_x: np.ndarray      # bound multipliers
+    lam_g: np.ndarray      # constraint multipliers
+
+
+@dataclass(frozen=True)
+class _Block:
+    """A matrix of decision variables or constraints inside the NLP's vector: column-major, its
+    columns running in time with `per_interval` columns to each control interval (0: not in time)."""
+
+    offset: int
+    rows: int
+    cols: int
+    per_interval: int
+
+
+class DockingOCP:
+    def __init__(self, weights: DockingWeights = DockingWeights(), transcription: Transcription = Transcription()):
+        self.weights, self.transcription = weights, transcription
+        N, d, h = transcription.intervals, transcription.degree, transcription.step_s
+        K, w = config.HALF_PLANES, weights
+        f_max = PARAMS.thrusters.force_max
+        opti = ca.Opti()
+        self._variables: list[_Block] = []
+        self._constraints: list[_Block] = []
+
+        def variable(rows: int, cols: int, per_interval: int) -> ca.MX:
+            # Opti lays its variables out in the order they are declared (opti.nx counts only used ones).
+            self._variables.append(_Block(sum(v.rows * v.cols for v in self._variables), rows, cols, per_interval))
+            return opti.variable(rows, cols)
+
+        def subject_to(expression, per_interval: int, equality: bool = False) -> None:
+            """expression == 0 or <= 0, element-wise."""
+            self._constraints.append(_Block(opti.ng, *expression.shape, per_interval))
+            opti.subject_to(ca.vec(expression) == 0 if equality else ca.vec(expression) <= 0)
+
+        X = variable(NX, N + 1, 1)      # states at the nodes
+        Xc = variable(NX, N * d, d)     # states at the collocation points, interval by interval
+        U = variable(NU, N, 1)          # thruster force components / f_max, held over each interval
+        S = variable(NS, N + 1, 1)      # slacks at the nodes: [convex set (m), speed (fraction of limit)]
+        self._x0, self._goal = opti.parameter(NX), opti.parameter(3)
+        self._A, self._b = opti.parameter(K, 2), opti.parameter(K)
+        x0, goal, A, b = self._x0, self._goal, self._A, self._b
+        tau_root = np.append(0.0, ca.collocation_points(d, "legendre"))
+        C, D, B = _collocation_coefficients(tau_root)
+        at_point = [X[:, :N]] + [Xc[:, j::d] for j in range(d)]  # (6, N) each: the interval's root j
+
+        # ---- objective (Paper G eq. 11)
+        def stage_cost(x, u):
+            north, east, psi, nu = x[0, :], x[1, :], x[2, :], x[3:6, :]
+            distance_sq = (north - goal[0]) ** 2 + (east - goal[1]) ** 2
+            position = w.delta_m**2 * (ca.sqrt(1 + distance_sq / w.delta_m**2) - 1)          # eq. (12)
+            heading = (1 - ca.cos(psi - goal[2])) / 2 * ca.exp(-distance_sq / (2 * w.delta_m**2))  # eq. (13)
+            forces = u * (f_max / config.FORCE_SCALE_N)
+            return (w.q_xy * position + w.q_psi * heading + ca.sum1(ca.DM(w.Q) * nu**2)
+                    + ca.sum1(ca.DM(w.R) * forces**2))
+
+        objective = h * sum(B[j + 1] * ca.sum2(stage_cost(at_point[j + 1], U)) for j in range(d))
+        objective += h * w.k_s * ca.sum1(ca.sum2(S))
+        opti.minimize(objective)
+
+        # ---- dynamics (Paper E eq. 4: the inertia scaled by S), collocation on each interval
+        f = planning_model().map(N)
+        subject_to(ca.vertcat(*[
+            h * f(at_point[j], U * f_max) - sum(C[r, j] * at_point[r] for r in range(d + 1))
+            for j in range(1, d + 1)]), 1, equality=True)
+        subject_to(X[:, 1:] - sum(D[r] * at_point[r] for r in range(d + 1)), 1, equality=True)
+
+        # ---- constraints (Paper G eq. 10c-e, Paper E eqs. 5-8)
+        subject_to(X[:, 0] - x0, 0, equality=True)
+        north, east, psi = X[0, :], X[1, :], X[2, :]
+        s_set, s_speed = S[0, :], S[1, :]
+        corners = []
+        for cx, cy in footprint_body(PARAMS):
+            corner_north = north + ca.cos(psi) * cx - ca.sin(psi) * cy
+            corner_east = east + ca.sin(psi) * cx + ca.cos(psi) * cy
+            corners.append(ca.mtimes(A[:, 0], corner_north) + ca.mtimes(A[:, 1], corner_east)
+                           - ca.repmat(b, 1, N + 1) - ca.repmat(s_set, K, 1))
+        subject_to(ca.vertcat(*corners), 1)
+        speed = X[3:6, :] / ca.repmat(ca.DM(config.SPEED_LIMITS), 1, N + 1)
+        bound = 1 + ca.repmat(s_speed, 3, 1)
+        subject_to(ca.vertcat(speed - bound, -speed - bound), 1)
+        subject_to(ca.vertcat(U[0, :] ** 2 + U[1, :] ** 2, U[2, :] ** 2 + U[3, :] ** 2) - 1, 1)
+        self._lbx = np.full(sum(v.rows * v.cols for v in self._variables), -np.inf)
+        self._lbx[self._variables[-1].offset:] = 0.0  # s >= 0 (10d), as bounds on the slacks, the last block
+
+        # ---- initial guess (cold start): hold the measured state, no thrust, no slack
+        self._cold_guess = ca.Function("cold_guess", [x0], [ca.vertcat(
+            ca.vec(ca.repmat(x0, 1, N + 1)), ca.vec(ca.repmat(x0, 1, N * d)), ca.DM.zeros(NU * N), ca.DM.zeros(NS * (N + 1)))])
+
+        # ---- solvers, built once: the NLP expanded to scalar expressions, then two Ipopt set-ups
+        parameters = ca.vertcat(x0, goal, ca.vec(A), b)
+        nlp = ca.Function("nlp", [opti.x, parameters], [opti.f, opti.g]).expand()
+        w_sym, p_sym = ca.SX.sym("w", opti.nx), ca.SX.sym("p", parameters.numel())
+        f_sym, g_sym = nlp(w_sym, p_sym)
+        problem = {"x": w_sym, "p": p_sym, "f": f_sym, "g": g_sym}
+        self._cold = ca.nlpsol("docking_cold", "ipopt", problem, _ipopt_options(warm=False))
+        self._warm = ca.nlpsol("docking_warm", "ipopt", problem, _ipopt_options(warm=True))
+        self._bounds = ca.Function("bounds", [parameters], [opti.lbg, opti.ubg])
+        self._unpack = ca.Function("unpack", [opti.x], [X, Xc, U, S])
+        self._model = planning_model()
+        self._n_parameters = parameters.numel()
+
+    def solve(self, x0: np.ndarray, goal: np.ndarray, A: np.ndarray, b: np.ndarray,
+              warm: OcpSolution | None = None, shift: int = 0) -> OcpSolution:
+        """Solve from x0 (6,) towards goal (3,) inside {p : A p <= b} (K rows); `warm` is the previous
+        solution, whose first `shift` intervals have passed."""
+        p = np.concatenate([x0, goal, np.asarray(A, float).ravel(order="F"), b])
+        lbg, ubg = (np.asarray(v).ravel() for v in self._bounds(p))
+        if warm is None:
+            solver = self._cold
+            result = solver(x0=self._cold_guess(x0), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
+        else:
+            solver = self._warm
+            result = solver(x0=_shift(warm.w, self._variables, shift), lam_g0=_shift(warm.lam_g, self._constraints, shift),
+                            lam_x0=_shift(warm.lam_x, self._variables, shift), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
+        stats = solver.stats()
+        return self._solution(*(np.asarray(result[key]).ravel() for key in ("x", "lam_x", "lam_g")),
+                              float(result["f"]), stats)
+
+    def _solution(self, w: np.ndarray, lam_x: np.ndarray, lam_g: np.ndarray, cost: float, stats: dict) -> OcpSolution:
+        N, d, h = self.transcription.intervals, self.transcription.degree, self.transcription.step_s
+        X, Xc, U, S = (np.asarray(v) for v in self._unpack(w))
+        tau_root = np.append(0.0, ca.collocation_points(d, "legendre"))
+        t = np.append((np.arange(N)[:, None] + tau_root[None, :]).ravel() * h, N * h)
+        x = np.concatenate([np.concatenate([X[:, :N, None], Xc.reshape(NX, N, d)], axis=2)
+                            .reshape(NX, -1), X[:, N:]], axis=1).T
+        forces = np.repeat(U, d + 1, axis=1).T
+        forces = np.concatenate([forces, forces[-1:]]) * PARAMS.thrusters.force_max
+        x_dot = np.asarray(self._model.map(len(t))(x.T, forces.T)).T
+        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S[:, 1:].max()),
+                           return_status=stats["return_status"], success=bool(stats["success"]),
+                           iterations=int(stats["iter_count"]), w=w, lam_x=lam_x, lam_g=lam_g)
+
+
+def planning_model() -> ca.Function:
+    """ẋ = [R(ψ) ν; (S M)⁻¹ (B u - C(ν) ν - D(ν) ν)], Paper E eq. (4), with u = [f1x, f1y, f2x, f2y] (N)."""
+    x, forces = ca.SX.sym("x", NX), ca.SX.sym("forces", NU)
+    tau = ca.mtimes(ca.DM(thrust_matrix(PARAMS)), forces)
+    x_dot = ca.vertcat(eta_dot(x[:3], x[3:], CASADI),
+                       nu_dot(x[3:], tau, p=PARAMS, ops=CASADI, inertia_scale=config.INERTIA_SCALE))
+    return ca.Function("planning_model", [x, forces], [x_dot], ["x", "forces"], ["x_dot"])
+
+
+def _collocation_coefficients(tau_root: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """C[r, j]: derivative of Lagrange basis r at root j; D[r]: basis r at 1; B[r]: its integral over [0, 1]."""
+    d = len(tau_root) - 1
+    C, D, B = np.zeros((d + 1, d + 1)), np.zeros(d + 1), np.zeros(d + 1)
+    for r in range(d + 1):
+        basis = np.poly1d([1.0])
+        for m in range(d + 1):
+            if m != r:
+                basis *= np.poly1d([1.0, -tau_root[m]]) / (tau_root[r] - tau_root[m])
+        D[r] = basis(1.0)
+        C[r] = np.polyder(basis)(tau_root)
+        B[r] = np.polyint(basis)(1.0)
+    return C, D, B
+
+
+def _shift(vector: np.ndarray, blocks: list[_Block], intervals: int) -> np.ndarray:
+    """The vector with each time block moved `intervals` control intervals earlier; its last column
+    fills the freed tail (the plan holds its end)."""
+    shifted = vector.copy()
+    for block in blocks:
+        if block.per_interval == 0 or intervals == 0:
+            continue
+        size = block.rows * block.cols
+        matrix = vector[block.offset:block.offset + size].reshape(block.cols, block.rows)  # rows are columns
+        source = np.minimum(np.arange(block.cols) + intervals * block.per_interval, block.cols - 1)
+        shifted[block.offset:block.offset + size] = matrix[source].ravel()
+    return shifted
+
+
+def _ipopt_options(warm: bool) -> dict:
+    """Ipopt defaults for a cold start; a warm start begins at the shifted solution with a small barrier."""
+    ipopt = {"print_level": 0, "max_iter": config.MAX_ITERATIONS, "max_cpu_time": config.SOLVER_TIME_LIMIT_S,
+             **config.MUMPS_OPTIONS}
+    if warm:
+        ipopt |= {"warm_start_init_point": "yes", "mu_init": config.WARM_MU_INIT,
+                  "warm_start_bound_push": config.WARM_BOUND_PUSH, "warm_start_slack_bound_push": config.WARM_BOUND_PUSH,
+                  "warm_start_mult_bound_push": config.WARM_BOUND_PUSH}
+    return {"ipopt": ipopt, "print_time": False}
