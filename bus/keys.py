@@ -56,6 +56,16 @@ def event(vessel: str) -> str:
     return _vessel_key(vessel, "event")
 
 
+def mode(vessel: str) -> str:
+    """The vessel mode the DP node obeys (auto, idle, safe): our addition to CONTRACT.md's keys."""
+    return _vessel_key(vessel, "mode")
+
+
+def manual(vessel: str) -> str:
+    """Dead-man manual force commands, acted on only in safe mode: our addition to CONTRACT.md's keys."""
+    return _vessel_key(vessel, "manual")
+
+
 def vessel_of(key: str) -> str:
     """The vessel id in a per-vessel key such as 'ferry/milliampere/nav'."""
     parts = key.split("/")

@@ -103,6 +103,40 @@ class Event(Message):
     message: str = Field(max_length=500)
 
 
+VesselModeName = Literal["auto", "idle", "safe"]
+
+
+class VesselMode(Message):
+    """What drives the vessel (CONTRACT.md vessel modes): `auto`, a mission's references; `idle`, DP
+    holds the pose where idling began; `safe`, no DP: the thrusters take manual commands only."""
+
+    t: Time
+    mode: VesselModeName
+    reason: str = Field("", max_length=500)
+
+
+class ManualCommand(Message):
+    """A dead-man manual command in the body frame: it acts from t for hold_s of bus time, then the
+    thrusters idle (CONTRACT.md `POST /vessels/{id}/manual`)."""
+
+    t: Time
+    surge: float = Field(description="X, N")
+    sway: float = Field(description="Y, N")
+    yaw: float = Field(description="N, N m")
+    hold_s: float = Field(gt=0.0, le=10.0, description="s of bus time the command acts for")
+
+
+class MissionState(Message):
+    """A mission's state as the runner publishes it on `ferry/{vessel}/mission` (names as in the API)."""
+
+    t: Time
+    id: str = Field(max_length=64)
+    kind: Literal["crossing", "waypoints"]
+    state: str = Field(max_length=64)
+    active_states: tuple[str, ...]
+    error: str | None = Field(None, max_length=500)
+
+
 # ---- simulator control requests (queryable bus.keys.SIM_CONTROL)
 
 class SetTimeScale(Message):

@@ -11,30 +11,44 @@ on the vessel's event key:
     HOLD         no reference for > STALE_AFTER_S (or none yet): hold the pose where this began
     HOLD_NO_NAV  no navigation for > STALE_AFTER_S: hold the last known pose as if at rest there,
                  so only the integral's disturbance estimate acts, not a stale velocity error
+    IDLE         the vessel mode (`ferry/{vessel}/mode`) is idle: hold the pose where this began,
+                 whatever references still arrive
+    MANUAL       the vessel mode is safe: no DP; a live dead-man command (`ferry/{vessel}/manual`)
+                 is allocated as it is, otherwise the thrusters idle at zero force
+
+A reference is one sample of a trajectory at its time t; the node tracks the newest sample not
+from the future, so a mission runner may publish one period ahead and never race the tick.
 """
 
 from __future__ import annotations
 
 import enum
 import threading
+from collections import deque
 
 import numpy as np
 
 from bus import keys
-from bus.messages import ActuatorCmd, Clock, ClockAck, Event, Nav, Reference, ThrusterCommand
+from bus.messages import (ActuatorCmd, Clock, ClockAck, Event, ManualCommand, Nav, Reference, ThrusterCommand,
+                          VesselMode)
 from bus.session import Bus
 from control.allocation import Allocation, allocate
 from control.config import LOOP_PERIOD_S, STALE_AFTER_S
 from control.dp import DPController, Setpoint
 
 SOURCE = "control"
+MANUAL_SOURCE = "manual"
 EPS_S = 1e-9
+REFERENCES_KEPT = 4
+"""The last few reference samples, enough to pick the one due now when the next is already in."""
 
 
 class Mode(enum.Enum):
     TRACK = "Tracking the reference."
     HOLD = f"Holding position: no reference for more than {STALE_AFTER_S:g} s."
     HOLD_NO_NAV = f"Holding position: no navigation for more than {STALE_AFTER_S:g} s."
+    IDLE = "Holding position: the vessel is idle."
+    MANUAL = "Safe mode: DP is off and the thrusters take manual commands only."
 
 
 class ControlNode:
@@ -46,11 +60,15 @@ class ControlNode:
         self.allocation: Allocation | None = None
         self._hold: Setpoint | None = None
         self._nav: Nav | None = None
-        self._reference: Reference | None = None
+        self._references: deque[Reference] = deque(maxlen=REFERENCES_KEPT)
+        self._vessel_mode = "auto"
+        self._manual: ManualCommand | None = None
         self._next_tick = 0.0
         self._lock = threading.Lock()
         bus.subscribe(keys.nav(vessel), Nav, self._on_nav)
         bus.subscribe(keys.reference(vessel), Reference, self._on_reference)
+        bus.subscribe(keys.mode(vessel), VesselMode, self._on_vessel_mode)
+        bus.subscribe(keys.manual(vessel), ManualCommand, self._on_manual)
         bus.subscribe(keys.CLOCK, Clock, self._on_clock)
 
     def close(self) -> None:
@@ -66,7 +84,20 @@ class ControlNode:
 
     def _on_reference(self, _key: str, reference: Reference) -> None:
         with self._lock:
-            self._reference = reference
+            self._references.append(reference)
+
+    def _on_vessel_mode(self, _key: str, mode: VesselMode) -> None:
+        with self._lock:
+            self._vessel_mode = mode.mode
+            self._manual = None  # a command given in an earlier safe mode must not act in a later one
+
+    def _on_manual(self, _key: str, command: ManualCommand) -> None:
+        with self._lock:
+            self._manual = command
+
+    def _reference_at(self, now: float) -> Reference | None:
+        due = [r for r in self._references if r.t <= now + EPS_S]
+        return max(due, key=lambda r: r.t) if due else None
 
     def _on_clock(self, _key: str, clock: Clock) -> None:
         if clock.t + EPS_S < self._next_tick:
@@ -77,15 +108,19 @@ class ControlNode:
 
     def step(self, now: float) -> ActuatorCmd | None:
         """One control period at bus time `now`: publishes and returns the command (none until the
-        first navigation arrives)."""
+        first navigation arrives, unless in safe mode, which needs no navigation)."""
         with self._lock:
-            nav, reference = self._nav, self._reference
+            nav, reference, vessel_mode, manual = self._nav, self._reference_at(now), self._vessel_mode, self._manual
+        if vessel_mode == "safe":
+            return self._manual_step(now, manual)
         if nav is None:
             return None
         eta = np.array([nav.north, nav.east, nav.psi])
         nu = np.array([nav.u, nav.v, nav.r])
         if now - nav.t > STALE_AFTER_S:
             mode, nu = Mode.HOLD_NO_NAV, np.zeros(3)
+        elif vessel_mode == "idle":
+            mode = Mode.IDLE
         elif reference is None or now - reference.t > STALE_AFTER_S:
             mode = Mode.HOLD
         else:
@@ -97,14 +132,25 @@ class ControlNode:
             nu=np.array([reference.u, reference.v, reference.r]),
             nu_dot=np.array([reference.u_dot, reference.v_dot, reference.r_dot]))
         tau = self.controller.calc_tau_from_tracking_error(eta, nu, setpoint, LOOP_PERIOD_S)
+        return self._command(now, tau, SOURCE)
+
+    def _manual_step(self, now: float, manual: ManualCommand | None) -> ActuatorCmd:
+        if self.mode is not Mode.MANUAL:
+            self._enter(Mode.MANUAL, now, None)
+            self.controller.reset()  # DP's disturbance estimate means nothing after manual control
+        live = manual is not None and now < manual.t + manual.hold_s
+        tau = np.array([manual.surge, manual.sway, manual.yaw]) if live else np.zeros(3)
+        return self._command(now, tau, MANUAL_SOURCE)
+
+    def _command(self, now: float, tau: np.ndarray, source: str) -> ActuatorCmd:
         self.allocation = allocate(tau, self.allocation, LOOP_PERIOD_S)
-        command = ActuatorCmd(t=now, source=SOURCE, thrusters=tuple(
+        command = ActuatorCmd(t=now, source=source, thrusters=tuple(
             ThrusterCommand(force=f, azimuth=a) for f, a in zip(self.allocation.force, self.allocation.azimuth)))
         self.bus.publish(keys.actuators_cmd(self.vessel), command)
         return command
 
-    def _enter(self, mode: Mode, now: float, eta: np.ndarray) -> None:
+    def _enter(self, mode: Mode, now: float, eta: np.ndarray | None) -> None:
         self.mode = mode
-        self._hold = Setpoint.hold(eta)
-        level = "info" if mode is Mode.TRACK else "warning"
+        self._hold = None if eta is None else Setpoint.hold(eta)
+        level = "info" if mode in (Mode.TRACK, Mode.IDLE) else "warning"
         self.bus.publish(keys.event(self.vessel), Event(t=now, level=level, source=SOURCE, message=mode.value))

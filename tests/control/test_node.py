@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from bus import keys
-from bus.messages import Clock, ClockAck, Event, Nav, Reference
+from bus.messages import Clock, ClockAck, Event, ManualCommand, Nav, Reference, VesselMode
 from control.node import ControlNode, Mode
 from control.reference import PoseSequence
 from sim.plant import SimState
@@ -147,3 +147,46 @@ def test_closed_loop_over_the_bus_holds_after_the_reference_stops(bus):
     drift = [math.hypot(nav.north - held.north, nav.east - held.east) for t, nav in navs.items() if t >= 21.0]
     print(f"at 20 s {track_end.north:.2f} m north; held at {held.north:.2f} m; largest drift {max(drift):.2f} m")
     assert max(drift) < 0.6
+
+
+def test_the_reference_due_now_is_tracked_not_the_next_one(recording):
+    """A runner publishes one period ahead; the node tracks the sample stamped now."""
+    bus, node = recording
+    bus.deliver(keys.nav(V), nav_at(0.0))
+    bus.deliver(keys.reference(V), Reference(t=0.0, north=2.0, east=0.0, psi=0.0))
+    bus.deliver(keys.reference(V), Reference(t=0.1, north=9.0, east=0.0, psi=0.0))
+    bus.tick(0.0)
+    assert sum(th.force for th in bus.published[keys.actuators_cmd(V)][0].thrusters) == pytest.approx(202.0)
+
+
+def test_idle_holds_where_it_began_whatever_references_arrive(recording):
+    bus, node = recording
+    bus.deliver(keys.nav(V), nav_at(0.0, north=3.0))
+    bus.deliver(keys.mode(V), VesselMode(t=0.0, mode="idle"))
+    bus.deliver(keys.reference(V), Reference(t=0.0, north=50.0, east=0.0, psi=0.0))
+    bus.tick(0.0)
+    assert node.mode is Mode.IDLE and events(bus) == [Mode.IDLE.value]
+    np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)
+
+
+def test_safe_mode_allocates_a_live_manual_command_then_idles_the_thrusters(recording):
+    bus, node = recording
+    bus.deliver(keys.reference(V), Reference(t=0.0, north=50.0, east=0.0, psi=0.0))
+    bus.deliver(keys.mode(V), VesselMode(t=0.0, mode="safe", reason="test"))
+    bus.deliver(keys.manual(V), ManualCommand(t=0.0, surge=100.0, sway=0.0, yaw=0.0, hold_s=0.25))
+    for k in range(5):
+        bus.tick(round(0.1 * k, 1))  # no navigation needed: manual control does not use it
+    commands = bus.published[keys.actuators_cmd(V)]
+    assert node.mode is Mode.MANUAL and events(bus) == [Mode.MANUAL.value]
+    assert {c.source for c in commands} == {"manual"}
+    # 100 N ahead for 0.25 s of bus time (ticks 0.0, 0.1, 0.2), then zero force: the dead man let go.
+    assert [round(sum(th.force for th in c.thrusters), 6) for c in commands] == [100.0, 100.0, 100.0, 0.0, 0.0]
+
+
+def test_a_manual_command_outside_safe_mode_is_ignored(recording):
+    bus, node = recording
+    bus.deliver(keys.nav(V), nav_at(0.0))
+    bus.deliver(keys.manual(V), ManualCommand(t=0.0, surge=400.0, sway=0.0, yaw=0.0, hold_s=1.0))
+    bus.tick(0.0)
+    assert node.mode is Mode.HOLD
+    np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)
