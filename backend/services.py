@@ -13,6 +13,7 @@ from backend.broadcast import Broadcaster
 from backend.core.config import Settings
 from backend.db import Database, database_url
 from backend.telemetry import Telemetry
+from backend.view3d import View3D
 from backend.views import vessel_state
 from bus import keys
 from bus.messages import SimReply, SimRequest
@@ -40,6 +41,7 @@ class Services:
     telemetry: Telemetry
     broadcaster: Broadcaster
     db: Database
+    view3d: View3D | None = None
     simulator: Simulator | None = None
     control_nodes: list[ControlNode] = field(default_factory=list)
 
@@ -52,6 +54,9 @@ class Services:
         services = cls(settings, bus, harbour, Telemetry(bus, settings.vessels),
                        Broadcaster(asyncio.get_running_loop()), db)
         services.telemetry.listeners += [services._broadcast, services._persist]
+        if settings.viser_port:
+            services.view3d = View3D(harbour, settings.host, settings.viser_port)
+            services.telemetry.listeners.append(services._draw)
         if settings.embedded_sim:
             services._start_vessel_side()
         return services
@@ -75,6 +80,10 @@ class Services:
         else:
             self.broadcaster.publish(vessel, json.dumps({"type": kind, **message.model_dump()}))
 
+    def _draw(self, vessel: str, kind: str, message) -> None:
+        if kind == "nav":
+            self.view3d.draw_vessel(vessel, message.north, message.east, message.psi)
+
     def _persist(self, vessel: str, kind: str, message) -> None:
         if kind == "event":
             self.db.record_event(vessel=vessel, t=message.t, level=message.level, source=message.source,
@@ -94,5 +103,7 @@ class Services:
             node.close()
         if self.simulator is not None:
             self.simulator.stop()
+        if self.view3d is not None:
+            self.view3d.close()
         self.bus.close()
         self.db.close()

@@ -53,6 +53,7 @@ def test_simulator_control_and_backend_as_separate_processes():
                    env={"FERRY_ZENOH_LISTEN": endpoint}), \
             component("control", "--vessel", "milliampere", env=peer), \
             component("backend.run", env={**peer, "FERRY_EMBEDDED_SIM": "false", "FERRY_PORT": str(port),
+                                          "FERRY_VISER_PORT": str(free_port()),
                                           "FERRY_OPERATOR_TOKEN": "op", "FERRY_OBSERVER_TOKEN": "obs"}):
         url = f"http://127.0.0.1:{port}/api/v1"
 

@@ -29,7 +29,8 @@ class Settings(BaseSettings):
     """SQLAlchemy URL; default SQLite in data_dir. A PostgreSQL URL works unchanged."""
     cors_origins: list[str] = []
     """Origins allowed to call the API from a browser; none by default (CORS closed)."""
-    viser_port: int = Field(8080, ge=1, le=65535)
+    viser_port: int = Field(8080, ge=0, le=65535)
+    """The 3D view's port; 0 turns the view off."""
     vessels: list[str] = [DEFAULT_VESSEL]
     embedded_sim: bool = True
     """Run the simulator in this process (the embedded default); false when it runs elsewhere."""

@@ -1,0 +1,114 @@
+"""The 3D supervision view (viser, port 8080): the harbour's land extruded, the vessel, its plan,
+the docking convex set, lidar points and traffic, updated live from the bus.
+
+viser's world is z-up; we draw NED (north, east) at (x, y) = (east, north), i.e. ENU, so the
+view's up is the sky and north is +y. Scene paths are named per concern (`/harbour/land`,
+`/vessel/{id}/hull`, `/plan/{id}`), and every `draw_*` is idempotent: drawing again replaces.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+import shapely
+import viser
+from shapely.geometry import Polygon
+
+from maps.harbour import HarbourMap
+from vessel.params import PARAMS
+
+log = logging.getLogger(__name__)
+
+LAND_HEIGHT_M = 2.0
+"""Choice: quays and land drawn 2 m above the water."""
+HULL_HEIGHT_M = 1.2
+"""Choice: the hull drawn 1.2 m high (milliAmpere's freeboard and deck, roughly)."""
+LAND_COLOR, WATER_COLOR, HULL_COLOR, PLAN_COLOR = (150, 140, 120), (60, 110, 160), (240, 240, 245), (255, 170, 0)
+
+
+def enu(ne: np.ndarray, z: float = 0.0) -> np.ndarray:
+    """(k, 2) [north, east] to (k, 3) viser points [east, north, z]."""
+    ne = np.asarray(ne, dtype=float).reshape(-1, 2)
+    return np.column_stack([ne[:, 1], ne[:, 0], np.full(len(ne), z)])
+
+
+def heading_quaternion(psi: float) -> tuple[float, float, float, float]:
+    """wxyz of a heading psi (clockwise from north) as a rotation about viser's z-up axis."""
+    yaw = math.pi / 2 - psi
+    return (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+
+
+def extruded(polygon: Polygon, height: float) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices and triangular faces of a polygon lifted to a prism: top face plus walls."""
+    top = shapely.constrained_delaunay_triangles(polygon).geoms
+    vertices, faces = [], []
+    for triangle in top:
+        base = len(vertices)
+        vertices += [enu(np.array(triangle.exterior.coords[:3]), height)[i] for i in range(3)]
+        faces.append([base, base + 1, base + 2])
+    for ring in [polygon.exterior, *polygon.interiors]:
+        ne = np.array(ring.coords)
+        for a, b in zip(ne[:-1], ne[1:]):
+            base = len(vertices)
+            vertices += [*enu(np.array([a, b]), 0.0), *enu(np.array([a, b]), height)]
+            faces += [[base, base + 1, base + 3], [base, base + 3, base + 2]]
+    return np.array(vertices), np.array(faces, dtype=np.uint32)
+
+
+class View3D:
+    def __init__(self, harbour: HarbourMap, host: str, port: int):
+        self.server = viser.ViserServer(host=host, port=port, label=f"milliAmpere: {harbour.name}", verbose=False)
+        self.harbour = harbour
+        self._hulls: dict[str, viser.BoxHandle] = {}
+        self._drawn: dict[str, dict[str, object]] = {"plan": {}, "convex_set": {}, "lidar": {}, "traffic": {}}
+        self._draw_harbour()
+        with self.server.gui.add_folder("Layers"):
+            self._layers = {name: self.server.gui.add_checkbox(name, initial_value=True)
+                            for name in ("plan", "convex_set", "lidar", "traffic")}
+        for name, checkbox in self._layers.items():
+            checkbox.on_update(lambda _event, name=name: self._set_visible(name))
+
+    def _draw_harbour(self) -> None:
+        water = self.harbour.boundary
+        n0, e0, n1, e1 = water.bounds
+        self.server.scene.add_box("/harbour/water", color=WATER_COLOR, dimensions=(e1 - e0, n1 - n0, 0.05),
+                                  position=((e0 + e1) / 2, (n0 + n1) / 2, -0.05))
+        land = self.harbour.land.intersection(water)
+        for k, polygon in enumerate(getattr(land, "geoms", [land])):
+            if isinstance(polygon, Polygon) and not polygon.is_empty:
+                vertices, faces = extruded(polygon, LAND_HEIGHT_M)
+                self.server.scene.add_mesh_simple(f"/harbour/land/{k}", vertices, faces, color=LAND_COLOR,
+                                                  flat_shading=True, side="double")
+        for berth in self.harbour.berths.values():
+            self.server.scene.add_label(f"/harbour/berths/{berth.id}", berth.name,
+                                        position=tuple(enu(np.array([berth.north, berth.east]), 3.0)[0]))
+
+    def draw_vessel(self, vessel: str, north: float, east: float, psi: float) -> None:
+        hull = self._hulls.get(vessel)
+        if hull is None:
+            g = PARAMS.geometry
+            hull = self._hulls[vessel] = self.server.scene.add_box(
+                f"/vessel/{vessel}/hull", color=HULL_COLOR, dimensions=(g.length, g.beam, HULL_HEIGHT_M))
+        hull.position = tuple(enu(np.array([north, east]), HULL_HEIGHT_M / 2)[0])
+        hull.wxyz = heading_quaternion(psi)
+
+    def draw_plan(self, vessel: str, ne: np.ndarray) -> None:
+        """The planned track as a polyline just above the water."""
+        points = enu(ne, 0.2)
+        segments = np.stack([points[:-1], points[1:]], axis=1)
+        self._drawn["plan"][vessel] = self.server.scene.add_line_segments(
+            f"/plan/{vessel}", segments, PLAN_COLOR, thickness=0.4, visible=self._layers["plan"].value)
+
+    def draw_lidar(self, vessel: str, ne: np.ndarray) -> None:
+        self._drawn["lidar"][vessel] = self.server.scene.add_point_cloud(
+            f"/lidar/{vessel}", enu(ne, 0.5).astype(np.float32), (255, 60, 60), point_size=0.3,
+            visible=self._layers["lidar"].value)
+
+    def _set_visible(self, layer: str) -> None:
+        for handle in self._drawn[layer].values():
+            handle.visible = self._layers[layer].value
+
+    def close(self) -> None:
+        self.server.stop()
