@@ -49,6 +49,8 @@ class Lockstep:
     def __init__(self, timeout_s: float = LOCKSTEP_TIMEOUT_S):
         self.timeout_s = timeout_s
         self._next_due: dict[str, float] = {}
+        self._heard: dict[str, float] = {}
+        """Wall time of each participant's last ack: one that re-acks while it works is not silent."""
         self._cond = threading.Condition()
 
     def ack(self, ack: ClockAck) -> None:
@@ -58,6 +60,7 @@ class Lockstep:
                 self._next_due.pop(ack.participant, None)
             else:
                 self._next_due[ack.participant] = ack.t + ack.period
+                self._heard[ack.participant] = time.monotonic()
             self._cond.notify_all()
 
     @property
@@ -70,17 +73,18 @@ class Lockstep:
         `service` runs while waiting, so requests to the simulator are still answered."""
         if not self._next_due:  # the common case at scale 'max' with no participants: no lock
             return []
-        deadline = time.monotonic() + self.timeout_s
+        dropped: list[str] = []
         with self._cond:
             while True:
                 due = [p for p, t_due in self._next_due.items() if t_due <= t + EPS_S]
-                if not due:
-                    return []
-                if time.monotonic() >= deadline:
-                    for p in due:
-                        del self._next_due[p]
-                    log.warning("Lockstep: dropped %s, silent for %.1f s at t=%.2f", due, self.timeout_s, t)
-                    return due
+                silent = [p for p in due if time.monotonic() - self._heard[p] >= self.timeout_s]
+                for p in silent:
+                    del self._next_due[p]
+                if silent:
+                    log.warning("Lockstep: dropped %s, silent for %.1f s at t=%.2f", silent, self.timeout_s, t)
+                    dropped += silent
+                if len(due) == len(silent):
+                    return dropped
                 self._cond.wait(timeout=0.01)
                 self._cond.release()
                 try:

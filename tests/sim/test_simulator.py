@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -10,6 +11,7 @@ import pytest
 from bus import keys
 from bus.messages import (ActuatorCmd, ClockAck, Nav, ResetVessel, SetTimeScale, SetWind, SimReply, SimRequest,
                           ThrusterCommand)
+from sim.clock import Lockstep
 from sim.config import GnssNoise, SimConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
@@ -112,3 +114,22 @@ def test_lockstep_drops_a_silent_participant():
     sim.lockstep.ack(ClockAck(participant="dead", t=0.0, period=0.1))
     assert sim.lockstep.wait(0.1) == ["dead"]
     assert sim.lockstep.participants == []
+
+
+def test_lockstep_waits_for_a_participant_that_keeps_acking_the_same_instant():
+    """A mission runner waiting for a planner re-acks its last instant: busy, not silent."""
+    lockstep = Lockstep(timeout_s=0.2)
+    lockstep.ack(ClockAck(participant="runner", t=0.0, period=0.1))
+
+    def keep_alive_then_act():
+        for _ in range(4):
+            time.sleep(0.1)
+            lockstep.ack(ClockAck(participant="runner", t=0.0, period=0.1))
+        lockstep.ack(ClockAck(participant="runner", t=0.1, period=0.1))
+
+    worker = threading.Thread(target=keep_alive_then_act)
+    start = time.monotonic()
+    worker.start()
+    assert lockstep.wait(0.1) == [] and time.monotonic() - start >= 0.4
+    worker.join()
+    assert lockstep.participants == ["runner"]
