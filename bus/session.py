@@ -101,6 +101,17 @@ class Bus:
 
         self._handles.append(self._session.declare_subscriber(key, on_sample))
 
+    def subscribe_raw(self, key: str, callback: Callable[[str, bytes], None]) -> None:
+        """Call `callback(key, payload)` for every sample on `key`, undecoded (recording, replay)."""
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            try:
+                callback(str(sample.key_expr), sample.payload.to_bytes())
+            except Exception:  # a consumer's bug must not kill the session's thread
+                log.exception("Raw handler for %s failed", sample.key_expr)
+
+        self._handles.append(self._session.declare_subscriber(key, on_sample))
+
     def serve(self, key: str, request_type: type[BaseModel], handler: Callable[[BaseModel], BaseModel],
               error_reply: Callable[[str], BaseModel]) -> None:
         """Answer queries on `key`: a valid request gets `handler(request)`, another `error_reply(sentence)`."""

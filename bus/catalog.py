@@ -1,0 +1,32 @@
+"""Which message type travels on which key: for tools that take the bus whole (recordings, replay)."""
+
+from __future__ import annotations
+
+from bus import keys
+from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, Event, ManualCommand, Message, MissionState,
+                          Nav, Reference, VesselMode, Wind)
+
+_VESSEL_LEAVES: dict[str, type[Message]] = {
+    "nav": Nav,
+    "actuators/cmd": ActuatorCmd,
+    "actuators/state": ActuatorState,
+    "reference": Reference,
+    "mission": MissionState,
+    "event": Event,
+    "mode": VesselMode,
+    "manual": ManualCommand,
+}
+_WORLD_KEYS: dict[str, type[Message]] = {keys.CLOCK: Clock, keys.CLOCK_ACK: ClockAck, keys.WIND: Wind}
+
+
+def register(leaf: str, message_type: type[Message]) -> None:
+    """Declare the type on `ferry/{vessel}/{leaf}` (for a package that adds a key of its own)."""
+    _VESSEL_LEAVES[leaf] = message_type
+
+
+def message_type(key: str) -> type[Message] | None:
+    """The message type on a concrete key, or None for a key nobody declared."""
+    if key in _WORLD_KEYS:
+        return _WORLD_KEYS[key]
+    parts = key.split("/", 2)
+    return _VESSEL_LEAVES.get(parts[2]) if len(parts) == 3 and parts[0] == keys.ROOT else None
