@@ -14,6 +14,7 @@ from backend.core.config import Settings
 from backend.db import Database, database_url
 from backend.telemetry import Telemetry
 from backend.view3d import View3D
+from backend.api.schemas import VesselState
 from backend.views import vessel_state
 from bus import keys
 from bus.messages import SimReply, SimRequest
@@ -44,6 +45,8 @@ class Services:
     view3d: View3D | None = None
     simulator: Simulator | None = None
     control_nodes: list[ControlNode] = field(default_factory=list)
+    states: dict[str, VesselState] = field(default_factory=dict)
+    """The latest public state per vessel, made once per navigation message."""
 
     @classmethod
     def open(cls, settings: Settings, bus_config: BusConfig | None = None) -> "Services":
@@ -74,11 +77,13 @@ class Services:
         return next(iter(self.harbour.berths.values()))
 
     def _broadcast(self, vessel: str, kind: str, message) -> None:
+        """Each nav message makes the vessel's public state once, for every reader and client."""
         if kind == "nav":
-            state = vessel_state(vessel, self.telemetry, self.harbour)
-            self.broadcaster.publish(vessel, json.dumps({"type": "state", **state.model_dump()}))
+            state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour)
+            payload = {"type": "state", **state.model_dump(mode="json")}
         else:
-            self.broadcaster.publish(vessel, json.dumps({"type": kind, **message.model_dump()}))
+            payload = {"type": kind, **message.model_dump(mode="json")}
+        self.broadcaster.publish(vessel, json.dumps(payload))
 
     def _draw(self, vessel: str, kind: str, message) -> None:
         if kind == "nav":

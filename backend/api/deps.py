@@ -19,7 +19,7 @@ class Role(str, Enum):
     operator = "operator"
 
 
-def get_services(request: Request) -> Services:
+async def get_services(request: Request) -> Services:
     return request.app.state.services
 
 
@@ -36,7 +36,7 @@ def role_of(token: str, services: Services) -> Role | None:
     return None
 
 
-def current_role(services: ServicesDep,
+async def current_role(services: ServicesDep,
                  credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]) -> Role:
     if credentials is None:
         raise HTTPException(status.HTTP_401_UNAUTHORIZED, "This request needs an 'Authorization: Bearer <token>' header.",
@@ -48,7 +48,7 @@ def current_role(services: ServicesDep,
     return role
 
 
-def current_operator(role: Annotated[Role, Depends(current_role)]) -> Role:
+async def current_operator(role: Annotated[Role, Depends(current_role)]) -> Role:
     if role is not Role.operator:
         raise HTTPException(status.HTTP_403_FORBIDDEN, "This command needs an operator token; an observer token only reads.")
     return role

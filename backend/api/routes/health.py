@@ -12,6 +12,6 @@ VERSION = version("ferry")
 
 
 @router.get("", response_model=Health)
-def health() -> Health:
+async def health() -> Health:
     """Liveness; the only endpoint that needs no token."""
     return Health(status="ok", version=VERSION)

@@ -10,7 +10,6 @@ from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from backend.api.deps import role_of
 from backend.services import Services
-from backend.views import vessel_state
 
 router = APIRouter(prefix="/ws", tags=["telemetry"])
 
@@ -33,7 +32,7 @@ async def telemetry(websocket: WebSocket, vessel: str = "", token: str = "") -> 
                              f"Unknown vessel '{vessel}'; GET /api/v1/vessels lists the known ones.")
     client = services.broadcaster.connect(vessel)
     try:
-        state = vessel_state(vessel, services.telemetry, services.harbour)
+        state = services.states.get(vessel)
         if state is not None:  # a first picture at once, not at the next tick
             await websocket.send_text(json.dumps({"type": "state", **state.model_dump()}))
         while (text := await client.next()) is not None:
