@@ -1,0 +1,26 @@
+/** The console's constants: the vessel's from vessel/params.yaml (cited there), the rest choices. */
+
+/** Hull length and beam, m (thesis Table 2.1, as vessel/params.yaml). */
+export const VESSEL_LENGTH_M = 5.0;
+export const VESSEL_BEAM_M = 2.8;
+/** Per-thruster force limit, N (Pedersen 2019, as vessel/params.yaml `force_max`). */
+export const THRUSTER_FORCE_MAX_N = 500;
+/** Manual-control authority (Paper F's |X|, |Y| <= 1000 N, |N| <= 1800 N m, as vessel/params.yaml). */
+export const MANUAL_MAX = { surge_n: 1000, sway_n: 1000, yaw_nm: 1800 };
+
+/** Choice: the track keeps this many points, a point per 0.5 m moved (about 1.5 km). */
+export const TRACK_POINTS = 3000;
+export const TRACK_STEP_M = 0.5;
+/** Choice: traffic course vectors show where a target is in this many seconds. */
+export const COURSE_VECTOR_S = 60;
+/** Choice: the velocity plots show the last 2 minutes. */
+export const PLOT_WINDOW_S = 120;
+/** Choice: manual commands are re-sent at 5 Hz, each acting for 0.5 s of vessel time (dead-man). */
+export const MANUAL_PERIOD_MS = 200;
+export const MANUAL_HOLD_S = 0.5;
+/** Choice: safe mode is entered by holding its button this long. */
+export const SAFE_MODE_HOLD_MS = 1200;
+/** Choice: the mission panel refreshes its metrics from the REST API at this period. */
+export const MISSION_POLL_MS = 1000;
+/** The supervision 3D view (viser) listens on this port of the same host (CONTRACT.md). */
+export const VIEW_3D_PORT = 8080;

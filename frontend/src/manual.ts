@@ -1,0 +1,53 @@
+/**
+ * Manual control in safe mode, as numbers: the operator's stick and keys give axes in [-1, 1],
+ * which scale to the body-frame forces of POST /vessels/{id}/manual (CONTRACT.md).
+ */
+
+import { MANUAL_HOLD_S, MANUAL_MAX } from "./config";
+
+export interface Axes {
+  surge: number;
+  sway: number;
+  yaw: number;
+}
+
+export const NO_INPUT: Axes = { surge: 0, sway: 0, yaw: 0 };
+
+export interface ManualCommand {
+  surge_n: number;
+  sway_n: number;
+  yaw_nm: number;
+  hold_s: number;
+}
+
+/** Keys held -> axes: W/S or Up/Down surge, A/D sway, Q/E or Left/Right yaw (port is negative). */
+export function axesFromKeys(held: ReadonlySet<string>): Axes {
+  const axis = (plus: string[], minus: string[]) =>
+    (plus.some((k) => held.has(k)) ? 1 : 0) - (minus.some((k) => held.has(k)) ? 1 : 0);
+  return {
+    surge: axis(["w", "ArrowUp"], ["s", "ArrowDown"]),
+    sway: axis(["d"], ["a"]),
+    yaw: axis(["e", "ArrowRight"], ["q", "ArrowLeft"]),
+  };
+}
+
+/** Stick deflection (dx right, dy down, in pixels) within a radius -> surge forward-up, sway right. */
+export function axesFromStick(dx: number, dy: number, radius: number): Pick<Axes, "surge" | "sway"> {
+  const length = Math.hypot(dx, dy);
+  const scale = length > radius ? radius / length : 1; // the stick stops at its rim
+  return { surge: (-dy * scale) / radius, sway: (dx * scale) / radius };
+}
+
+export function isIdle(axes: Axes): boolean {
+  return axes.surge === 0 && axes.sway === 0 && axes.yaw === 0;
+}
+
+export function manualCommand(axes: Axes): ManualCommand {
+  const clamp = (x: number) => Math.max(-1, Math.min(1, x));
+  return {
+    surge_n: clamp(axes.surge) * MANUAL_MAX.surge_n,
+    sway_n: clamp(axes.sway) * MANUAL_MAX.sway_n,
+    yaw_nm: clamp(axes.yaw) * MANUAL_MAX.yaw_nm,
+    hold_s: MANUAL_HOLD_S,
+  };
+}

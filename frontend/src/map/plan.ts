@@ -1,0 +1,31 @@
+/** What the planners said: the trajectory being followed, a previewed one, the docking convex set. */
+
+import L from "leaflet";
+import type { Ned } from "../geometry";
+import type { NedPair } from "../messages";
+import type { MapView } from "./view";
+
+export class PlanLayer {
+  private readonly active: L.Polyline;
+  private readonly preview: L.Polyline;
+  private readonly convexSet: L.Polygon;
+
+  constructor(private readonly view: MapView) {
+    this.convexSet = L.polygon([], { color: "#2a9d8f", weight: 1.5, fillColor: "#2a9d8f", fillOpacity: 0.15, interactive: false })
+      .addTo(view.map);
+    this.preview = L.polyline([], { color: "#7b2cbf", weight: 2.5, dashArray: "6 5", interactive: false }).addTo(view.map);
+    this.active = L.polyline([], { color: "#d62828", weight: 2.5, interactive: false }).addTo(view.map);
+  }
+
+  showActive(points: readonly Ned[]): void {
+    this.active.setLatLngs(points.map((p) => this.view.toLatLng(p)));
+  }
+
+  showPreview(points: readonly Ned[]): void {
+    this.preview.setLatLngs(points.map((p) => this.view.toLatLng(p)));
+  }
+
+  showConvexSet(vertices: readonly NedPair[]): void {
+    this.convexSet.setLatLngs(vertices.map(([north, east]) => this.view.toLatLng({ north, east })));
+  }
+}

@@ -1,0 +1,55 @@
+/**
+ * The route on the map: a click adds a waypoint, dragging one moves it, a right click deletes it,
+ * and each leg is labelled with its bearing and length as it changes (also while dragging).
+ */
+
+import L from "leaflet";
+import { legs } from "../geometry";
+import { formatBearing, formatDistance } from "../format";
+import type { Route } from "../route";
+import type { MapView } from "./view";
+
+export class WaypointLayer {
+  private markers: L.Marker[] = [];
+  private readonly line: L.Polyline;
+  private readonly labels: L.LayerGroup;
+
+  constructor(private readonly view: MapView, private readonly route: Route) {
+    this.line = L.polyline([], { color: "#023e8a", weight: 2, dashArray: "8 4", interactive: false }).addTo(view.map);
+    this.labels = L.layerGroup().addTo(view.map);
+    view.map.on("click", (event: L.LeafletMouseEvent) => route.add(view.toNed(event.latlng)));
+    route.onChange(() => this.render());
+  }
+
+  private render(): void {
+    const points = this.route.waypoints;
+    // Markers are rebuilt only when their number changes: rebuilding the one being dragged would drop it.
+    if (this.markers.length !== points.length) {
+      this.markers.forEach((m) => m.remove());
+      this.markers = points.map((_, i) => this.marker(i));
+    }
+    points.forEach((p, i) => this.markers[i].setLatLng(this.view.toLatLng(p)));
+    this.line.setLatLngs(points.map((p) => this.view.toLatLng(p)));
+    this.labels.clearLayers();
+    for (const leg of legs(points)) {
+      const middle = { north: (leg.from.north + leg.to.north) / 2, east: (leg.from.east + leg.to.east) / 2 };
+      L.marker(this.view.toLatLng(middle), {
+        interactive: false,
+        keyboard: false,
+        icon: L.divIcon({ className: "leg-label", html: `${formatBearing(leg.bearing)} · ${formatDistance(leg.length)}`, iconSize: undefined }),
+      }).addTo(this.labels);
+    }
+  }
+
+  private marker(index: number): L.Marker {
+    const marker = L.marker([0, 0], {
+      draggable: true,
+      autoPan: true,
+      title: `Waypoint ${index + 1}: drag to move, right-click to delete`,
+      icon: L.divIcon({ className: "waypoint-marker", html: String(index + 1), iconSize: [22, 22] }),
+    });
+    marker.on("drag", () => this.route.move(index, this.view.toNed(marker.getLatLng())));
+    marker.on("contextmenu", () => this.route.remove(index));
+    return marker.addTo(this.view.map);
+  }
+}

@@ -1,0 +1,56 @@
+/**
+ * The mission's state machine as the console draws it: boxes for the crossing's phases in sailing
+ * order (Paper H Table II), the planning region beside them, and the states outside the crossing.
+ * Numbered variants (Transit1, Transit2, PlanTransit1) light the box of their family, labelled with
+ * the variant, so the drawing fits however many legs a crossing has.
+ */
+
+import type { Mission } from "./messages";
+
+export type BoxStatus = "pending" | "active" | "done";
+
+export interface StateBox {
+  family: string;
+  label: string;
+  status: BoxStatus;
+}
+
+export interface StateDiagram {
+  phases: StateBox[];
+  planning: StateBox[];
+  outside: StateBox[];
+}
+
+const PHASES = ["Ready", "Undock", "Transit", "Reorient", "Dock", "Finished"];
+const PLANNING = ["PlanTransit"];
+const OUTSIDE = ["SafeMode", "Failed", "NavLost"];
+
+/** "Transit2" -> "Transit"; names without a number are their own family. */
+export function familyOf(state: string): string {
+  return state.replace(/\d+$/, "");
+}
+
+/** The diagram of a mission (null: none yet, drawn as a crossing waiting to start). */
+export function stateDiagram(mission: Pick<Mission, "kind" | "active_states" | "history"> | null): StateDiagram {
+  const active = mission?.active_states ?? [];
+  const visited = (mission?.history ?? []).map((h) => h.state);
+  const known = new Set([...PHASES, ...PLANNING, ...OUTSIDE]);
+  // States the console does not know of still appear, in the order met.
+  const extra = [...new Set([...visited, ...active].map(familyOf))].filter((f) => !known.has(f));
+  const box = (family: string): StateBox => {
+    const current = active.find((s) => familyOf(s) === family);
+    const seen = [...visited].reverse().find((s) => familyOf(s) === family);
+    return {
+      family,
+      label: current ?? seen ?? family,
+      status: current ? "active" : seen ? "done" : "pending",
+    };
+  };
+  // A crossing sails its known phases; another kind (waypoints) is drawn from what it reports.
+  const middle = !mission || mission.kind === "crossing" ? PHASES.slice(1, -1) : [];
+  return {
+    phases: ["Ready", ...middle, ...extra, "Finished"].map(box),
+    planning: PLANNING.map(box),
+    outside: OUTSIDE.map(box),
+  };
+}

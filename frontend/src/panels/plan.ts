@@ -1,0 +1,116 @@
+/**
+ * Plan and operate: the route's waypoints with each leg's bearing and length, a transit preview
+ * (energy, duration), the destination berth for a crossing, and the buttons that start and abort.
+ * The panel only gathers what the operator chose; the console's actions talk to the backend.
+ */
+
+import { type Ned, type NedPose, legs, routePoses } from "../geometry";
+import { formatBearing, formatDistance, formatDuration, formatEnergy } from "../format";
+import type { Berth } from "../map/harbour";
+import type { Trajectory } from "../messages";
+import type { Route } from "../route";
+
+export interface PlanActions {
+  startWaypoints(poses: NedPose[]): Promise<void>;
+  previewTransit(goal: NedPose): Promise<Trajectory>;
+  startCrossing(berth: Berth): Promise<void>;
+  abort(): Promise<void>;
+}
+
+export class PlanPanel {
+  private readonly list: HTMLOListElement;
+  private readonly berthSelect: HTMLSelectElement;
+  private readonly previewText: HTMLElement;
+  private readonly buttons: Record<"waypoints" | "preview" | "clear" | "crossing" | "abort", HTMLButtonElement>;
+  private missionActive = false;
+
+  constructor(
+    root: HTMLElement,
+    private readonly route: Route,
+    private readonly berths: Berth[],
+    private readonly vessel: () => Ned | null,
+    actions: PlanActions,
+    run: (action: () => Promise<void>) => void,
+  ) {
+    this.list = root.querySelector("ol.waypoints")!;
+    this.berthSelect = root.querySelector("select[name=berth]")!;
+    this.previewText = root.querySelector(".preview-result")!;
+    const button = (name: string) => root.querySelector<HTMLButtonElement>(`button[data-action=${name}]`)!;
+    this.buttons = {
+      waypoints: button("start-waypoints"), preview: button("preview"), clear: button("clear"),
+      crossing: button("start-crossing"), abort: button("abort"),
+    };
+    this.berthSelect.innerHTML = berths.map((b) => `<option value="${b.id}">${b.name}</option>`).join("");
+
+    this.buttons.clear.onclick = () => route.clear();
+    this.buttons.waypoints.onclick = () => run(() => actions.startWaypoints(this.poses()));
+    this.buttons.preview.onclick = () => run(async () => {
+      this.previewText.textContent = "planning…";
+      const goal = this.previewGoal();
+      if (!goal) return;
+      const plan = await actions.previewTransit(goal).catch((error) => {
+        this.previewText.textContent = "";
+        throw error;
+      });
+      this.previewText.textContent =
+        `${formatDuration(plan.duration_s)} · ${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
+    });
+    this.buttons.crossing.onclick = () => run(() => actions.startCrossing(this.selectedBerth()));
+    this.buttons.abort.onclick = () => run(() => actions.abort());
+    this.list.addEventListener("click", (event) => {
+      const index = (event.target as HTMLElement).closest<HTMLElement>("[data-delete]")?.dataset.delete;
+      if (index !== undefined) route.remove(Number(index));
+    });
+    route.onChange(() => this.render());
+    this.render();
+  }
+
+  /** Buttons that make sense now: no second mission while one runs, no abort without one. */
+  setMissionActive(active: boolean): void {
+    this.missionActive = active;
+    this.render();
+  }
+
+  /**
+   * Show the list. Rows are rebuilt only when their number changes, and otherwise only their text,
+   * so that the vessel moving (which changes the first leg) never swaps a button under the pointer.
+   */
+  render(): void {
+    const points = this.route.waypoints;
+    const start = this.vessel();
+    if (this.list.children.length !== points.length) {
+      this.list.innerHTML = points.map((_, i) =>
+        `<li><span class="wp-name">WP${i + 1}</span><span class="wp-leg"></span><span class="wp-pos"></span>` +
+        `<button type="button" class="icon" data-delete="${i}" title="Delete WP${i + 1}" aria-label="Delete WP${i + 1}">×</button></li>`,
+      ).join("");
+    }
+    // Each waypoint's row shows the leg into it; the first leg starts at the vessel, when known.
+    const into = [null, ...legs(points)];
+    if (start && points.length) into[0] = legs([start, points[0]])[0];
+    [...this.list.children].forEach((row, i) => {
+      const leg = into[i];
+      row.querySelector(".wp-leg")!.textContent = leg ? `${formatBearing(leg.bearing)} · ${formatDistance(leg.length)}` : "";
+      row.querySelector(".wp-pos")!.textContent = `N ${points[i].north.toFixed(1)} E ${points[i].east.toFixed(1)}`;
+    });
+    const total = into.reduce((sum, leg) => sum + (leg?.length ?? 0), 0);
+    this.list.dataset.total = points.length ? `total ${formatDistance(total)}` : "Click the map to add waypoints.";
+    this.buttons.waypoints.disabled = this.missionActive || points.length === 0 || !start;
+    this.buttons.clear.disabled = points.length === 0;
+    this.buttons.crossing.disabled = this.missionActive;
+    this.buttons.abort.disabled = !this.missionActive;
+  }
+
+  private poses(): NedPose[] {
+    return routePoses(this.vessel()!, this.route.waypoints);
+  }
+
+  /** The preview goes to the route's last waypoint, or to the berth picked when there is no route. */
+  private previewGoal(): NedPose | null {
+    const poses = this.vessel() ? this.poses() : [];
+    return poses.length ? poses[poses.length - 1] : this.selectedBerth();
+  }
+
+  private selectedBerth(): Berth {
+    return this.berths.find((b) => b.id === this.berthSelect.value) ?? this.berths[0];
+  }
+}

@@ -1,0 +1,26 @@
+import { describe, expect, it } from "vitest";
+import { axesFromKeys, axesFromStick, isIdle, manualCommand } from "../src/manual";
+
+describe("axesFromKeys", () => {
+  it("maps held keys to surge, sway and yaw, opposite keys cancelling", () => {
+    expect(axesFromKeys(new Set(["w", "d", "q"]))).toEqual({ surge: 1, sway: 1, yaw: -1 });
+    expect(axesFromKeys(new Set(["ArrowDown", "ArrowRight"]))).toEqual({ surge: -1, sway: 0, yaw: 1 });
+    expect(axesFromKeys(new Set(["w", "s"])).surge).toBe(0);
+    expect(isIdle(axesFromKeys(new Set(["x"])))).toBe(true);
+  });
+});
+
+describe("axesFromStick", () => {
+  it("reads up as ahead and right as starboard, and stops at the rim", () => {
+    expect(axesFromStick(0, -30, 60)).toEqual({ surge: 0.5, sway: 0 });
+    const rim = axesFromStick(300, 400, 50);
+    expect(rim.surge).toBeCloseTo(-0.8);
+    expect(rim.sway).toBeCloseTo(0.6);
+  });
+});
+
+describe("manualCommand", () => {
+  it("scales axes to Paper F's force limits and holds for half a second", () => {
+    expect(manualCommand({ surge: 0.5, sway: -1, yaw: 2 })).toEqual({ surge_n: 500, sway_n: -1000, yaw_nm: 1800, hold_s: 0.5 });
+  });
+});

@@ -1,0 +1,30 @@
+import { describe, expect, it, vi } from "vitest";
+import { dispatch } from "../src/messages";
+import { retryDelayS } from "../src/telemetry";
+
+describe("dispatch", () => {
+  it("hands a message to the handler of its type", () => {
+    const lidar = vi.fn();
+    const state = vi.fn();
+    const message = { type: "lidar", t: 1.5, points: [[1, 2]] };
+    expect(dispatch(message, { lidar, state })).toBe(true);
+    expect(lidar).toHaveBeenCalledWith(message);
+    expect(state).not.toHaveBeenCalled();
+  });
+
+  it("ignores unknown types, unhandled types and non-messages", () => {
+    const state = vi.fn();
+    expect(dispatch({ type: "weather_forecast", t: 0 }, { state })).toBe(false);
+    expect(dispatch({ type: "traffic", t: 0, vessels: [] }, { state })).toBe(false);
+    expect(dispatch({ type: "constructor" }, { state })).toBe(false);
+    expect(dispatch(null, { state })).toBe(false);
+    expect(dispatch("state", { state })).toBe(false);
+    expect(state).not.toHaveBeenCalled();
+  });
+});
+
+describe("retryDelayS", () => {
+  it("doubles from half a second up to eight seconds", () => {
+    expect([0, 1, 2, 3, 4, 5, 9].map(retryDelayS)).toEqual([0.5, 1, 2, 4, 8, 8, 8]);
+  });
+});

@@ -1,0 +1,44 @@
+import { describe, expect, it } from "vitest";
+import { familyOf, stateDiagram } from "../src/missionStates";
+
+const history = (...states: string[]) => states.map((state, i) => ({ state, entered_t: i, left_t: i + 1 }));
+
+describe("familyOf", () => {
+  it("drops a leg number", () => {
+    expect(familyOf("Transit2")).toBe("Transit");
+    expect(familyOf("PlanTransit1")).toBe("PlanTransit");
+    expect(familyOf("Dock")).toBe("Dock");
+  });
+});
+
+describe("stateDiagram", () => {
+  it("draws every phase pending before a mission", () => {
+    const diagram = stateDiagram(null);
+    expect(diagram.phases.map((b) => b.family)).toEqual(["Ready", "Undock", "Transit", "Reorient", "Dock", "Finished"]);
+    expect(diagram.phases.every((b) => b.status === "pending")).toBe(true);
+  });
+
+  it("lights the active phase and planning state, marks the visited ones done", () => {
+    const diagram = stateDiagram({
+      kind: "crossing",
+      active_states: ["Transit2", "PlanTransit2"],
+      history: history("Ready", "Undock", "Transit1", "Reorient", "PlanTransit1"),
+    });
+    const status = Object.fromEntries(diagram.phases.map((b) => [b.family, b.status]));
+    expect(status).toEqual({ Ready: "done", Undock: "done", Transit: "active", Reorient: "done", Dock: "pending", Finished: "pending" });
+    expect(diagram.phases[2].label).toBe("Transit2");
+    expect(diagram.planning[0]).toEqual({ family: "PlanTransit", label: "PlanTransit2", status: "active" });
+  });
+
+  it("shows safe mode outside the crossing", () => {
+    const diagram = stateDiagram({ kind: "crossing", active_states: ["SafeMode"], history: history("Ready", "Undock") });
+    expect(diagram.outside.find((b) => b.family === "SafeMode")!.status).toBe("active");
+    expect(diagram.phases.find((b) => b.family === "Undock")!.status).toBe("done");
+  });
+
+  it("draws another kind of mission from the states it reports, in the order met", () => {
+    const diagram = stateDiagram({ kind: "waypoints", active_states: ["Waypoint3"], history: history("Ready", "Waypoint1", "Waypoint2") });
+    expect(diagram.phases.map((b) => b.family)).toEqual(["Ready", "Waypoint", "Finished"]);
+    expect(diagram.phases.find((b) => b.family === "Waypoint")).toEqual({ family: "Waypoint", label: "Waypoint3", status: "active" });
+  });
+});
