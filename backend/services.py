@@ -15,7 +15,7 @@ from backend.db import Database, database_url
 from backend.telemetry import Telemetry
 from backend.view3d import View3D
 from backend.api.schemas import VesselState
-from backend.views import vessel_state
+from backend.views import target_public, vessel_state
 from bus import keys
 from bus.messages import SimReply, SimRequest
 from bus.session import Bus, BusConfig
@@ -81,6 +81,9 @@ class Services:
         if kind == "nav":
             state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour)
             payload = {"type": "state", **state.model_dump(mode="json")}
+        elif kind == "traffic":
+            payload = {"type": "traffic", "t": message.t,
+                       "targets": [target_public(t).model_dump(mode="json") for t in message.targets]}
         else:
             payload = {"type": kind, **message.model_dump(mode="json")}
         self.broadcaster.publish(vessel, json.dumps(payload))
@@ -88,6 +91,8 @@ class Services:
     def _draw(self, vessel: str, kind: str, message) -> None:
         if kind == "nav":
             self.view3d.draw_vessel(vessel, message.north, message.east, message.psi)
+        elif kind == "traffic":
+            self.view3d.draw_traffic(message.targets)
 
     def _persist(self, vessel: str, kind: str, message) -> None:
         if kind == "event":

@@ -11,11 +11,11 @@ from typing import Callable
 from pydantic import BaseModel
 
 from bus import keys
-from bus.messages import ActuatorState, Clock, Event, Nav, Wind
+from bus.messages import ActuatorState, Clock, Event, Nav, Traffic, Wind
 from bus.session import Bus
 
-Listener = Callable[[str, str, BaseModel], None]
-"""listener(vessel, kind, message), kind one of 'nav', 'event'."""
+Listener = Callable[[str | None, str, BaseModel], None]
+"""listener(vessel, kind, message): kind 'nav' or 'event' of one vessel, or 'traffic' (vessel None)."""
 
 
 @dataclass
@@ -29,18 +29,20 @@ class Telemetry:
         self.vessels: dict[str, VesselTelemetry] = {v: VesselTelemetry() for v in vessels}
         self.clock: Clock | None = None
         self.wind: Wind | None = None
+        self.traffic: Traffic | None = None
         self.listeners: list[Listener] = []
         bus.subscribe(f"{keys.ROOT}/*/nav", Nav, self._on_nav)
         bus.subscribe(f"{keys.ROOT}/*/actuators/state", ActuatorState, self._on_actuators)
         bus.subscribe(f"{keys.ROOT}/*/event", Event, self._on_event)
         bus.subscribe(keys.CLOCK, Clock, lambda _key, clock: setattr(self, "clock", clock))
         bus.subscribe(keys.WIND, Wind, lambda _key, wind: setattr(self, "wind", wind))
+        bus.subscribe(keys.TRAFFIC, Traffic, self._on_traffic)
 
     def _vessel(self, key: str) -> VesselTelemetry:
         return self.vessels.setdefault(keys.vessel_of(key), VesselTelemetry())
 
     def _notify(self, key: str, kind: str, message: BaseModel) -> None:
-        vessel = keys.vessel_of(key)
+        vessel = None if key.startswith(f"{keys.ROOT}/world/") else keys.vessel_of(key)
         for listener in self.listeners:
             listener(vessel, kind, message)
 
@@ -53,3 +55,7 @@ class Telemetry:
 
     def _on_event(self, key: str, event: Event) -> None:
         self._notify(key, "event", event)
+
+    def _on_traffic(self, key: str, traffic: Traffic) -> None:
+        self.traffic = traffic
+        self._notify(key, "traffic", traffic)

@@ -25,7 +25,8 @@ LAND_HEIGHT_M = 2.0
 """Choice: quays and land drawn 2 m above the water."""
 HULL_HEIGHT_M = 1.2
 """Choice: the hull drawn 1.2 m high (milliAmpere's freeboard and deck, roughly)."""
-LAND_COLOR, WATER_COLOR, HULL_COLOR, PLAN_COLOR = (150, 140, 120), (60, 110, 160), (240, 240, 245), (255, 170, 0)
+LAND_COLOR, WATER_COLOR, HULL_COLOR = (150, 140, 120), (60, 110, 160), (240, 240, 245)
+PLAN_COLOR, TRAFFIC_COLOR = (255, 170, 0), (220, 60, 60)
 
 
 def enu(ne: np.ndarray, z: float = 0.0) -> np.ndarray:
@@ -105,6 +106,20 @@ class View3D:
         self._drawn["lidar"][vessel] = self.server.scene.add_point_cloud(
             f"/lidar/{vessel}", enu(ne, 0.5).astype(np.float32), (255, 60, 60), point_size=0.3,
             visible=self._layers["lidar"].value)
+
+    def draw_traffic(self, targets) -> None:
+        """Target vessels as boxes; those gone since the last call are removed."""
+        drawn = self._drawn["traffic"]
+        for gone in set(drawn) - {t.id for t in targets}:
+            drawn.pop(gone).remove()
+        for t in targets:
+            box = drawn.get(t.id)
+            if box is None:
+                box = drawn[t.id] = self.server.scene.add_box(
+                    f"/traffic/{t.id}", color=TRAFFIC_COLOR, dimensions=(t.length, t.beam, HULL_HEIGHT_M),
+                    visible=self._layers["traffic"].value)
+            box.position = tuple(enu(np.array([t.north, t.east]), HULL_HEIGHT_M / 2)[0])
+            box.wxyz = heading_quaternion(t.course)
 
     def _set_visible(self, layer: str) -> None:
         for handle in self._drawn[layer].values():

@@ -4,15 +4,22 @@ from __future__ import annotations
 
 import math
 
-from backend.api.schemas import PosePublic, ThrusterPublic, Velocity, VesselState, WindPublic, heading_deg_from
+from backend.api.schemas import (Pose, PosePublic, TargetPublic, ThrusterPublic, Velocity, VesselState, WindPublic,
+                                 heading_deg_from)
 from backend.telemetry import Telemetry
-from bus.messages import Wind
+from bus.messages import TargetState, Wind
 from maps.geodesy import ned_to_wgs84
 from maps.harbour import HarbourMap
 
 
 def wind_public(wind: Wind) -> WindPublic:
     return WindPublic(speed=wind.speed, from_deg=heading_deg_from(wind.from_angle), gust_std=wind.gust_std)
+
+
+def target_public(target: TargetState) -> TargetPublic:
+    course_deg = heading_deg_from(target.course)
+    return TargetPublic(id=target.id, pose=Pose(north=target.north, east=target.east, heading_deg=course_deg),
+                        speed=target.speed, course_deg=course_deg, length_m=target.length, beam_m=target.beam)
 
 
 def vessel_state(vessel: str, telemetry: Telemetry, harbour: HarbourMap) -> VesselState | None:

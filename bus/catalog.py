@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from bus import keys
 from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, Event, ManualCommand, Message, MissionState,
-                          Nav, Reference, VesselMode, Wind)
+                          Nav, Reference, Traffic, VesselMode, Wind)
 
 _VESSEL_LEAVES: dict[str, type[Message]] = {
     "nav": Nav,
@@ -16,7 +16,8 @@ _VESSEL_LEAVES: dict[str, type[Message]] = {
     "mode": VesselMode,
     "manual": ManualCommand,
 }
-_WORLD_KEYS: dict[str, type[Message]] = {keys.CLOCK: Clock, keys.CLOCK_ACK: ClockAck, keys.WIND: Wind}
+_WORLD_KEYS: dict[str, type[Message]] = {keys.CLOCK: Clock, keys.CLOCK_ACK: ClockAck, keys.WIND: Wind,
+                                         keys.TRAFFIC: Traffic}
 
 
 def register(leaf: str, message_type: type[Message]) -> None:

@@ -137,6 +137,23 @@ class MissionState(Message):
     error: str | None = Field(None, max_length=500)
 
 
+class TargetState(Message):
+    """Another vessel, as the world reports it (a simulated AIS)."""
+
+    id: str = Field(min_length=1, max_length=64)
+    north: float = Field(description="m, NED")
+    east: float = Field(description="m, NED")
+    course: float = Field(description="rad, clockwise from north")
+    speed: float = Field(ge=0.0, description="m/s over ground")
+    length: float = Field(gt=0.0, description="m")
+    beam: float = Field(gt=0.0, description="m")
+
+
+class Traffic(Message):
+    t: Time
+    targets: tuple[TargetState, ...]
+
+
 # ---- simulator control requests (queryable bus.keys.SIM_CONTROL)
 
 class SetTimeScale(Message):
@@ -159,12 +176,29 @@ class ResetVessel(Message):
     psi: float
 
 
+class AddTarget(Message):
+    op: Literal["add_target"] = "add_target"
+    id: str = Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$")
+    north: float
+    east: float
+    course: float
+    speed: float = Field(ge=0.0, le=30.0)
+    length: float = Field(gt=0.0, le=400.0)
+    waypoints: tuple[tuple[float, float], ...] = ()
+
+
+class RemoveTarget(Message):
+    op: Literal["remove_target"] = "remove_target"
+    id: str
+
+
 class GetClock(Message):
     op: Literal["clock"] = "clock"
 
 
 class SimRequest(Message):
-    request: Annotated[Union[SetTimeScale, SetWind, ResetVessel, GetClock], Field(discriminator="op")]
+    request: Annotated[Union[SetTimeScale, SetWind, ResetVessel, AddTarget, RemoveTarget, GetClock],
+                       Field(discriminator="op")]
 
 
 class SimReply(Message):
@@ -173,3 +207,4 @@ class SimReply(Message):
     clock: Clock | None = None
     wind: Wind | None = None
     vessels: tuple[str, ...] = ()
+    traffic: Traffic | None = None

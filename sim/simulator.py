@@ -18,13 +18,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bus import keys
-from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, GetClock, ResetVessel, SetTimeScale,
-                          SetWind, SimReply, SimRequest, ThrusterState, TimeScale, Wind)
+from bus.messages import (ActuatorCmd, ActuatorState, AddTarget, Clock, ClockAck, GetClock, RemoveTarget, ResetVessel,
+                          SetTimeScale, SetWind, SimReply, SimRequest, TargetState, ThrusterState, TimeScale, Traffic,
+                          Wind)
 from bus.session import Bus
 from sim.clock import Lockstep, Pacer
 from sim.config import MAX_TIME_SCALE, WIND_PERIOD_S, SimConfig
 from sim.navigation import measure
 from sim.plant import Plant, SimState, ThrusterCmd
+from sim.traffic import Target, advance
 from sim.wind import WindField, WindSettings
 
 log = logging.getLogger(__name__)
@@ -53,6 +55,8 @@ class Simulator:
         wind_rng, self._nav_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(2))
         self.wind = WindField(wind, wind_rng)
         self.wind_ne = np.zeros(2)
+        self.traffic: dict[str, Target] = {}
+        self._traffic_heard = False  # so the world hears once that the last target has gone
         self._plant = Plant()
         self._steps = 0
         self._output_every = max(1, round(config.output_period_s / config.step_s))
@@ -122,6 +126,7 @@ class Simulator:
         self.wind_ne = self.wind.step(dt)
         for vessel in self.vessels.values():
             vessel.state = self._plant.step(vessel.state, vessel.cmd, self.wind_ne, dt)
+        self.traffic = {tid: advance(target, dt) for tid, target in self.traffic.items()}
         self._steps += 1
         self.t = self._steps * dt
 
@@ -148,13 +153,21 @@ class Simulator:
                 return self._reply(f"Unknown vessel {request.vessel!r}; known: {', '.join(self.vessels)}.")
             vessel.state = SimState(eta=np.array([request.north, request.east, request.psi]))
             vessel.cmd = ThrusterCmd()
+        elif isinstance(request, AddTarget):
+            if request.id in self.traffic or request.id in self.vessels:
+                return self._reply(f"A vessel named '{request.id}' is already in the world; choose another id.")
+            self.traffic[request.id] = Target(request.id, request.north, request.east, request.course, request.speed,
+                                              request.length, request.waypoints)
+        elif isinstance(request, RemoveTarget):
+            if self.traffic.pop(request.id, None) is None:
+                return self._reply(f"No target vessel '{request.id}'; GET /api/v1/sim/traffic lists them.")
         else:
             assert isinstance(request, GetClock)
         return self._reply()
 
     def _reply(self, error: str | None = None) -> SimReply:
         return SimReply(ok=error is None, error=error, clock=self.clock(), wind=self.wind_message(),
-                        vessels=tuple(self.vessels))
+                        vessels=tuple(self.vessels), traffic=self.traffic_message())
 
     # ---- outputs
 
@@ -166,6 +179,11 @@ class Simulator:
         return Wind(t=self.t, speed=s.speed, from_angle=s.from_angle, gust_std=s.gust_std,
                     north=self.wind_ne[0], east=self.wind_ne[1])
 
+    def traffic_message(self) -> Traffic:
+        return Traffic(t=self.t, targets=tuple(
+            TargetState(id=t.id, north=t.north, east=t.east, course=t.course, speed=t.speed, length=t.length,
+                        beam=t.beam) for t in self.traffic.values()))
+
     def _publish_outputs(self) -> None:
         if self.bus is None:
             return
@@ -176,5 +194,8 @@ class Simulator:
                 ThrusterState(force=f, azimuth=a, rpm=n)
                 for f, a, n in zip(state.thrust, state.azimuth, state.rpm))))
         self.bus.publish(keys.CLOCK, self.clock())
+        if self.traffic or self._traffic_heard:
+            self.bus.publish(keys.TRAFFIC, self.traffic_message())
+            self._traffic_heard = bool(self.traffic)
         if self._steps % self._wind_every == 0:
             self.bus.publish(keys.WIND, self.wind_message())

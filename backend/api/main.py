@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 from contextlib import asynccontextmanager
+from pathlib import Path
 
 from fastapi import APIRouter, FastAPI
 from fastapi.middleware.cors import CORSMiddleware
+from fastapi.staticfiles import StaticFiles
 
 from backend.api import errors
 from backend.api.deps import role_of
@@ -16,6 +18,8 @@ from backend.services import Services
 from bus.session import BusConfig
 
 API_PREFIX = "/api/v1"
+CONSOLE_DIST = Path(__file__).resolve().parents[2] / "frontend" / "dist"
+"""The built console (`make run` builds it); where it is missing, `/` serves nothing."""
 
 
 def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastAPI:
@@ -37,6 +41,8 @@ def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastA
     for module in (health, vessels, sim, telemetry, events, audit):
         api.include_router(module.router)
     app.include_router(api)
+    if CONSOLE_DIST.is_dir():  # mounted last: every route above matches first
+        app.mount("/", StaticFiles(directory=CONSOLE_DIST, html=True), name="console")
     errors.install(app)
     # The last added is outermost: the audit log sees every command, even one refused for its size.
     app.add_middleware(BodyLimit)

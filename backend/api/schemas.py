@@ -109,6 +109,31 @@ class SimReset(Schema):
         return self
 
 
+class Position(Schema):
+    north: float = Field(description="m, NED")
+    east: float = Field(description="m, NED")
+
+
+class TargetCreate(Schema):
+    """A target vessel to add to the simulated world; it never gives way."""
+
+    id: str = Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$", examples=["ferry-b"])
+    pose: Pose = Field(description="where it starts; heading_deg is ignored when course_deg is given")
+    speed: float = Field(ge=0.0, le=30.0, description="m/s over ground", examples=[2.0])
+    course_deg: float | None = Field(None, description="direction of travel; default: the pose's heading")
+    length_m: float = Field(10.0, gt=0.0, le=400.0)
+    waypoints: list[Position] = Field([], max_length=100, description="a route to follow instead of a course")
+
+
+class TargetPublic(Schema):
+    id: str
+    pose: Pose = Field(description="position, and heading = course over ground")
+    speed: float
+    course_deg: float
+    length_m: float
+    beam_m: float
+
+
 class EventPublic(Schema):
     id: int
     at: datetime = Field(description="wall-clock time it was recorded, UTC")
