@@ -121,6 +121,44 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/sim/traffic": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Traffic */
+        get: operations["list_traffic_api_v1_sim_traffic_get"];
+        put?: never;
+        /**
+         * Add Target
+         * @description A target vessel moving at constant velocity, or along `waypoints`, never giving way.
+         */
+        post: operations["add_target_api_v1_sim_traffic_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/sim/traffic/{target_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        post?: never;
+        /** Remove Target */
+        delete: operations["remove_target_api_v1_sim_traffic__target_id__delete"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/sim/wind": {
         parameters: {
             query?: never;
@@ -325,6 +363,19 @@ export interface components {
              */
             north: number;
         };
+        /** Position */
+        Position: {
+            /**
+             * East
+             * @description m, NED
+             */
+            east: number;
+            /**
+             * North
+             * @description m, NED
+             */
+            north: number;
+        };
         /** SimReset */
         SimReset: {
             /**
@@ -338,6 +389,56 @@ export interface components {
              * @example milliampere
              */
             vessel: string;
+        };
+        /**
+         * TargetCreate
+         * @description A target vessel to add to the simulated world; it never gives way.
+         */
+        TargetCreate: {
+            /**
+             * Course Deg
+             * @description direction of travel; default: the pose's heading
+             */
+            course_deg?: number | null;
+            /**
+             * Id
+             * @example ferry-b
+             */
+            id: string;
+            /**
+             * Length M
+             * @default 10
+             */
+            length_m: number;
+            /** @description where it starts; heading_deg is ignored when course_deg is given */
+            pose: components["schemas"]["Pose"];
+            /**
+             * Speed
+             * @description m/s over ground
+             * @example 2
+             */
+            speed: number;
+            /**
+             * Waypoints
+             * @description a route to follow instead of a course
+             * @default []
+             */
+            waypoints: components["schemas"]["Position"][];
+        };
+        /** TargetPublic */
+        TargetPublic: {
+            /** Beam M */
+            beam_m: number;
+            /** Course Deg */
+            course_deg: number;
+            /** Id */
+            id: string;
+            /** Length M */
+            length_m: number;
+            /** @description position, and heading = course over ground */
+            pose: components["schemas"]["Pose"];
+            /** Speed */
+            speed: number;
         };
         /** ThrusterPublic */
         ThrusterPublic: {
@@ -592,6 +693,102 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["ClockPublic"];
                 };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    list_traffic_api_v1_sim_traffic_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TargetPublic"][];
+                };
+            };
+        };
+    };
+    add_target_api_v1_sim_traffic_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["TargetCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TargetPublic"];
+                };
+            };
+            /** @description The id is taken */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    remove_target_api_v1_sim_traffic__target_id__delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                target_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description No such target */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description Validation Error */
             422: {

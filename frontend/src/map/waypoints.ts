@@ -36,7 +36,7 @@ export class WaypointLayer {
       L.marker(this.view.toLatLng(middle), {
         interactive: false,
         keyboard: false,
-        icon: L.divIcon({ className: "leg-label", html: `${formatBearing(leg.bearing)} · ${formatDistance(leg.length)}`, iconSize: undefined }),
+        icon: L.divIcon({ className: "leg-label", html: `<span>${formatBearing(leg.bearing)} · ${formatDistance(leg.length)}</span>`, iconSize: [0, 0] }),
       }).addTo(this.labels);
     }
   }
