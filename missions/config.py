@@ -1,0 +1,94 @@
+"""Every value the missions choose, in one place. Paper H gives no tolerances, timeouts or failure
+handling (its §VI lists them as open), so all of these are choices unless a citation says otherwise."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """Paper H's only guard: "the vessel's pose is measured at the planned values while standing
+    still, within a specified tolerance". The numbers are ours."""
+
+    position_m: float
+    heading: float     # rad
+    speed_m_s: float   # of (u, v)
+    yaw_rate: float    # rad/s
+    dwell_s: float     # held this long before the guard passes
+
+
+AT_WAYPOINT = Tolerance(position_m=1.0, heading=math.radians(5.0), speed_m_s=0.1, yaw_rate=math.radians(1.0),
+                        dwell_s=2.0)
+"""Choice (issue 7's suggestion): switching poses (undock, transit, reorient)."""
+
+DOCKED = Tolerance(position_m=0.2, heading=math.radians(2.0), speed_m_s=0.05, yaw_rate=math.radians(1.0),
+                   dwell_s=2.0)
+"""Choice: alongside the quay, tighter than issue 6's acceptance (0.3 m, 3 deg, 0.05 m/s) so a
+finished crossing meets it."""
+
+LOCKSTEP_LATENCY_S = {"transit": 5.0, "docking": 0.1}
+"""Choice: at time scale 'max' a planner's result is taken this much sim time after it was asked
+for (the clock waits if it is not ready), so accelerated runs are deterministic. Transit: issue 5's
+goal per harbour leg; docking: one control period."""
+
+TRANSIT_DEADLINE_S = 30.0
+"""Choice: wall seconds the transit planner is given (Paper F took 31 s; issue 5 asks <= 5 s)."""
+
+DOCKING_DEADLINE_S = 10.0
+"""Choice: wall seconds one docking replan may take before it counts as a timeout (the planner's
+own Ipopt limit is 5 s, planners/docking/config.py)."""
+
+PLANNER_GRACE_S = 5.0
+"""Choice: wall seconds past its deadline after which a planner that has not answered is taken
+to have hung, and its result as a timeout."""
+
+TRANSIT_RETRIES = 1
+"""Choice: a transit plan that timed out or crashed is asked for once more before the mission fails;
+an infeasible or invalid one is not (the same query gives the same answer)."""
+
+DOCKING_FAILURES_MAX = 3
+"""Choice: consecutive failed docking replans (the previous plan is tracked meanwhile) after which
+the phase fails."""
+
+BLOCKED_AFTER = 2
+"""Choice: consecutive docking replans that cannot reach the undock pose (goal invalid, or a plan
+that stops short) after which Undock takes Paper H Fig. 8's alternative branch."""
+
+JOIN_AHEAD_M = 30.0
+"""Choice: Fig. 8's connection joins the transit trajectory this far along it from its start."""
+
+NAV_LOST_AFTER_S = 1.0
+"""Issue 7: navigation older than this is lost: the vessel holds and an event says so."""
+
+NAV_LOST_FAIL_S = 30.0
+"""Choice: navigation lost for this long fails the mission (the vessel keeps holding)."""
+
+PHASE_TIMEOUT_S = {"undock": 300.0, "dock": 300.0, "reorient": 180.0, "connect": 300.0}
+"""Choice: sim seconds a phase may take before the mission fails. A transit may take its planned
+duration plus TRANSIT_TIMEOUT_MARGIN_S."""
+
+TRANSIT_TIMEOUT_MARGIN_S = 120.0
+"""Choice: slack over a transit trajectory's planned duration before the phase times out."""
+
+REORIENT_YAW_RATE = math.radians(3.0)
+"""Choice: mean yaw rate of a reorientation; its minimum-jerk peak is 1.875 times this, inside
+Paper E's 5 deg/s limit."""
+
+UNDOCK_CLEARANCE_M = 12.0
+"""Choice (to_berth): the derived undock and approach poses keep this far from land: the transit
+planner's r_c = 10 m (Paper F) and a margin."""
+
+STANDOFF_MAX_M = 60.0
+"""Choice (to_berth): look at most this far out from a berth for a pose with that clearance."""
+
+STATE_PUBLISH_PERIOD_S = 1.0
+"""Choice: the runner repeats mission state and vessel mode on the bus this often (and on every
+change), so a late subscriber learns them within a second."""
+
+MANUAL_HOLD_S = 1.0
+"""CONTRACT.md: a manual command acts for 1 s of vessel time unless it says otherwise."""
+
+PARTICIPANT = "missions"
+"""The runner's name in the lockstep (sim/clock.py)."""

@@ -1,0 +1,44 @@
+"""What a mission has cost, from navigation and the thrusters' reported state.
+
+    Metrics(land).update(nav, actuators)      at every navigation sample while the mission runs
+    .elapsed_s, .distance_m, .energy_wh, .min_clearance_m
+
+Energy is the thrusters' mechanical work |nu|^T |tau| integrated over time (Paper F eq. 12, the
+measure the transit planner minimises and planners.types.Trajectory.energy_wh reports), so a run and
+its plan compare directly; Paper F's 245 Wh measured at sea is electrical energy, losses included.
+Clearance is the distance from the hull footprint (vessel.footprint) to land.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from shapely.geometry import MultiPolygon, Polygon
+
+from bus.messages import ActuatorState, Nav
+from planners.types import JOULES_PER_WH
+from vessel.footprint import footprint_ned
+from vessel.thrusters import tau_from_thrusters
+
+
+class Metrics:
+    def __init__(self, land: MultiPolygon):
+        self.land = land
+        self.elapsed_s = self.distance_m = self.energy_wh = 0.0
+        self.min_clearance_m = math.inf
+        self._last: Nav | None = None
+
+    def update(self, nav: Nav, actuators: ActuatorState | None) -> None:
+        last, self._last = self._last, nav
+        self.min_clearance_m = min(self.min_clearance_m,
+                                   self.land.distance(Polygon(footprint_ned(nav.north, nav.east, nav.psi))))
+        if last is None or nav.t <= last.t:
+            return
+        dt = nav.t - last.t
+        self.elapsed_s += dt
+        self.distance_m += math.hypot(nav.north - last.north, nav.east - last.east)
+        if actuators is not None:
+            tau = tau_from_thrusters([th.force for th in actuators.thrusters], [th.azimuth for th in actuators.thrusters])
+            power_w = float(np.abs([nav.u, nav.v, nav.r]) @ np.abs(tau))
+            self.energy_wh += power_w * dt / JOULES_PER_WH

@@ -1,0 +1,223 @@
+"""One mission: its legs, its machine, its phases and what it has done.
+
+    Mission(id, vessel, kind, legs, ctx)
+        .start(now, nav) -> Refusal | None  Ready -> under way (the machine's 'start')
+        .tick(now, nav) -> Setpoint | None  one 10 Hz step: watchdogs, then the active phases
+        .safe_mode(now, reason), .abort(now, reason), .rearm(now)
+        .state, .active_states, .history, .error, .terminal, .describe()
+    MissionEvent(t, level, message)         what listeners (persistence, the bus) are told
+
+The machine (missions.machine) decides which phases are active; this class wires its conditions and
+callbacks to the phase objects (missions.phases): every switch between phases is admitted by the new
+phase's enter(), so a refused switch changes nothing (ArduPilot's transactional set_mode).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Literal
+
+from control.dp import Setpoint
+from missions import config
+from missions.legs import Leg
+from missions.machine import api_names, build, describe
+from missions.phases import Context, Phase, Refusal, Step, phases_for
+
+Kind = Literal["crossing", "waypoints"]
+TERMINAL = ("Finished", "Failed", "SafeMode")
+
+
+@dataclass(frozen=True)
+class MissionEvent:
+    t: float
+    level: Literal["info", "warning", "error"]
+    message: str
+
+
+@dataclass
+class HistoryEntry:
+    state: str
+    entered_t: float
+    left_t: float | None = None
+
+
+class _Model:
+    """pytransitions' model: only the machine's callbacks, so its trigger methods clash with nothing."""
+
+    def __init__(self, mission: "Mission"):
+        self._mission = mission
+
+    def admit(self, event) -> bool:
+        return self._mission._admit(event.transition.source, event.transition.dest)
+
+    def leave_crossing(self, _event) -> None:
+        self._mission._leave_crossing()
+
+
+class Mission:
+    def __init__(self, id: str, vessel: str, kind: Kind, legs: tuple[Leg, ...], ctx: Context):
+        self.id, self.vessel, self.kind, self.legs, self.ctx = id, vessel, kind, legs, ctx
+        self.phases = phases_for(legs)
+        self.active: dict[str, Phase] = {"phase": self.phases["ready"]}  # by region
+        self.history: list[HistoryEntry] = [HistoryEntry("Ready", 0.0)]
+        self.error: str | None = None
+        self.started_t: float | None = None
+        self.listeners: list[Callable[["Mission", MissionEvent], None]] = []
+        self._refused: str | None = None
+        self._nav_lost_since: float | None = None
+        self._model = _Model(self)
+        self.machine = build(self._model, legs)
+        self.machine.after_state_change = [self._record]
+        self._active_names = api_names(self._model.state, legs)
+
+    # ---- what it is
+
+    @property
+    def active_states(self) -> list[str]:
+        return list(self._active_names)
+
+    @property
+    def state(self) -> str:
+        return self._active_names[0]
+
+    @property
+    def terminal(self) -> bool:
+        return self.state in TERMINAL
+
+    @property
+    def running(self) -> bool:
+        return self.started_t is not None and not self.terminal
+
+    def describe(self) -> dict:
+        return describe(self.machine, self._model, self.legs)
+
+    # ---- commands
+
+    def start(self, now: float, nav) -> Refusal | None:
+        if self.state != "Ready" or self.started_t is not None:
+            return Refusal(f"Mission {self.id} is {self.state}, not Ready; only a Ready mission starts.")
+        self.ctx.now, self.ctx.nav = now, nav
+        for phase in (self.phases[self.legs[0].state], *self._first_plan()):
+            refusal = phase.check(self.ctx)
+            if refusal is not None:
+                return refusal
+        self.started_t, self.ctx.started = now, True
+        self._fire("start")
+        self._emit("info", f"Mission {self.id} started.")
+        return None
+
+    def safe_mode(self, now: float, reason: str) -> None:
+        self.ctx.now = now
+        self.error = f"Safe mode: {reason}"
+        self._fire("safe_mode")
+        self._emit("warning", self.error)
+
+    def abort(self, now: float, reason: str) -> Refusal | None:
+        if self.terminal:
+            return Refusal(f"Mission {self.id} is {self.state}; there is nothing to abort.")
+        self.ctx.now = now
+        self._fail(reason, trigger="abort")
+        return None
+
+    def rearm(self, now: float) -> None:
+        self.ctx.now = now
+        self.error = "Aborted: the operator re-armed the vessel from safe mode."
+        self._fire("rearm")
+        self._emit("info", self.error)
+
+    # ---- the 10 Hz step
+
+    def tick(self, now: float, nav) -> Setpoint | None:
+        """Advance the mission at bus time `now`; returns the setpoint to track (None: idle)."""
+        ctx = self.ctx
+        ctx.now, ctx.nav = now, nav
+        if not ctx.nav_fresh:
+            return self._without_nav(now)
+        if self._nav_lost_since is not None:
+            paused = now - self._nav_lost_since
+            self._nav_lost_since = None
+            self.active["phase"].pause(paused)
+            self._fire("nav_restored")
+            self._emit("info", f"Navigation is back after {paused:.1f} s; {self.state} resumes.")
+        setpoint = None
+        for region in ("planning", "phase"):
+            phase = self.active.get(region)
+            if phase is not None and not self.terminal:
+                step = phase.update(ctx)
+                setpoint = step.setpoint if region == "phase" else setpoint
+                self._handle(step)
+        return None if self.terminal else setpoint
+
+    def _without_nav(self, now: float) -> Setpoint | None:
+        """Issue 7: navigation lost > 1 s -> hold position and say so; for too long -> fail, holding."""
+        if self._nav_lost_since is None:
+            self._nav_lost_since = now
+            self._fire("nav_lost")
+            self._emit("warning", f"Navigation lost for more than {config.NAV_LOST_AFTER_S:g} s; "
+                                  f"holding position in {self.state}.")
+        elif now - self._nav_lost_since > config.NAV_LOST_FAIL_S:
+            self._fail(f"{self.state}: navigation lost for more than {config.NAV_LOST_FAIL_S:g} s.")
+            return None
+        return None if self.ctx.nav is None else Setpoint.hold(self.ctx.eta)
+
+    def _handle(self, step: Step) -> None:
+        if step.event:
+            self._emit("warning", step.event)
+        if step.trigger == "fail":
+            self._fail(step.reason)
+        elif step.trigger is not None:
+            if step.reason:
+                self._emit("warning", step.reason)
+            self._fire(step.trigger)
+
+    def _fail(self, reason: str, trigger: str = "fail") -> None:
+        self.error = reason
+        self._fire(trigger)
+        self._emit("error", reason)
+
+    # ---- machine callbacks
+
+    def _fire(self, trigger: str) -> None:
+        self._model.trigger(trigger)
+
+    def _admit(self, source: str, dest: str) -> bool:
+        """The transactional switch: the new phase enters first; if it refuses, the old one stays."""
+        new, old = self._phase_at(dest), self._phase_at(source)
+        refusal = new.enter(self.ctx) if new is not None else None
+        if refusal is not None:
+            if refusal.reason != self._refused:  # said once, not at 10 Hz
+                self._refused = refusal.reason
+                self._emit("info", refusal.reason)
+            return False
+        self._refused = None
+        if old is not None:
+            old.exit(self.ctx)
+            self.active.pop(old.region, None)
+        if new is not None:
+            self.active[new.region] = new
+        return True
+
+    def _phase_at(self, path: str) -> Phase | None:
+        return next((self.phases[p] for p in path.split(".") if p in self.phases), None)
+
+    def _leave_crossing(self) -> None:
+        for phase in self.active.values():
+            phase.exit(self.ctx)
+        self.active.clear()
+
+    def _record(self, _event) -> None:
+        self._active_names = api_names(self._model.state, self.legs)
+        now, names = self.ctx.now, self._active_names
+        for entry in self.history:
+            if entry.left_t is None and entry.state not in names:
+                entry.left_t = now
+        open_states = {e.state for e in self.history if e.left_t is None}
+        self.history += [HistoryEntry(name, now) for name in names if name not in open_states]
+
+    def _first_plan(self) -> list[Phase]:
+        return [p for p in self.phases.values() if p.region == "planning"][:1]
+
+    def _emit(self, level: str, message: str) -> None:
+        event = MissionEvent(self.ctx.now, level, message)
+        for listener in self.listeners:
+            listener(self, event)

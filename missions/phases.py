@@ -1,0 +1,350 @@
+"""One class per phase, ArduPilot-style: `enter(ctx) -> Refusal | None`, `update(ctx) -> Step`, `exit(ctx)`.
+
+    Ready, Undock/Dock (DockingPhase), Connect, PlanTransit, Transit, Reorient, Finished
+
+`enter` runs the shared precondition (navigation is fresh, for phases that move the vessel), then
+the phase's own check, and only then starts it; a refusal leaves the old phase running, and its one
+sentence is what the API and the event log show. `update` returns the setpoint for the DP node (None:
+the vessel idles) and, when the phase is done or has failed, the machine trigger to fire.
+Actions are Paper H Table II's.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from shapely.geometry import Polygon
+
+from bus.messages import Nav
+from control.dp import Setpoint
+from control.reference import PoseSequence
+from maps.harbour import HarbourMap
+from missions import config
+from missions.guards import AtRest
+from missions.legs import Leg, LegKind
+from missions.planning import Job, Planners, PlanWorker, TransitRequest
+from planners.types import PlanResult, PlanStatus, Trajectory
+from vessel.angles import wrap_angle
+from vessel.footprint import footprint_ned
+
+TRANSIENT = (PlanStatus.TIMEOUT, PlanStatus.CRASH)
+UNREACHABLE = (PlanStatus.INVALID_GOAL, PlanStatus.APPROXIMATE)
+
+
+@dataclass(frozen=True)
+class Refusal:
+    reason: str  # one sentence, e.g. "Dock: the berth pose is on land or outside the map."
+
+
+@dataclass(frozen=True)
+class Step:
+    setpoint: Setpoint | None = None
+    trigger: str | None = None   # machine trigger to fire: 'solved', 'arrived', 'blocked', 'planned', 'fail'
+    reason: str = ""             # why, for 'fail' and for events
+    event: str = ""              # something the operator should know that changes no state
+
+
+@dataclass
+class Context:
+    """What phases see: the bus clock and navigation (set by the runner each tick) and the mission's
+    shared results (transit plans, Fig. 8's join times)."""
+
+    harbour: HarbourMap
+    planners: Planners
+    worker: PlanWorker
+    now: float = 0.0
+    nav: Nav | None = None
+    lockstep: bool = False
+    wind_ne: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    obstacle_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+    started: bool = False
+    plans: dict[str, Trajectory] = field(default_factory=dict)  # by transit leg state
+    joins: dict[str, float] = field(default_factory=dict)       # transit leg state -> trajectory time to start at
+
+    @property
+    def eta(self) -> np.ndarray:
+        return np.array([self.nav.north, self.nav.east, self.nav.psi])
+
+    @property
+    def nu(self) -> np.ndarray:
+        return np.array([self.nav.u, self.nav.v, self.nav.r])
+
+    @property
+    def nav_fresh(self) -> bool:
+        return self.nav is not None and self.now - self.nav.t <= config.NAV_LOST_AFTER_S
+
+    def in_water(self, eta) -> bool:
+        return self.harbour.water.contains(Polygon(footprint_ned(*eta)))
+
+
+def _setpoint(point) -> Setpoint:
+    return Setpoint(eta=point.eta, nu=point.nu, nu_dot=point.nu_dot)
+
+
+class Phase:
+    name: str = ""
+    region = "phase"
+    needs_nav = True
+    timeout_s: float | None = None
+
+    def __init__(self):
+        self.entered_t = 0.0
+
+    def enter(self, ctx: Context) -> Refusal | None:
+        refusal = self.check(ctx)
+        if refusal is None:
+            self.entered_t = ctx.now
+            self._enter(ctx)
+        return refusal
+
+    def check(self, ctx: Context) -> Refusal | None:
+        if self.needs_nav and not ctx.nav_fresh:
+            return Refusal(f"{self.name}: navigation is lost, so the vessel's pose is unknown.")
+        return self._check(ctx)
+
+    def update(self, ctx: Context) -> Step:
+        if self.timeout_s is not None and ctx.now - self.entered_t > self.timeout_s:
+            return Step(trigger="fail", reason=f"{self.name}: not done within {self.timeout_s:g} s.")
+        return self._update(ctx)
+
+    def exit(self, ctx: Context) -> None:
+        """Leave the phase; a job still running is left to finish unseen."""
+
+    def pause(self, paused_s: float) -> None:
+        """Resume after navigation was lost for paused_s: the phase's clock did not run meanwhile."""
+        self.entered_t += paused_s
+
+    def _check(self, ctx: Context) -> Refusal | None:
+        return None
+
+    def _enter(self, ctx: Context) -> None:
+        pass
+
+    def _update(self, ctx: Context) -> Step:
+        return Step()
+
+
+class Ready(Phase):
+    """Table II: "loitering, ready for crossing". The vessel idles (DP holds it) until started."""
+
+    name = "Ready"
+    needs_nav = False
+
+    def _update(self, ctx: Context) -> Step:
+        return Step(trigger="arrived") if ctx.started else Step()
+
+
+class Finished(Phase):
+    """Table II: "crossing completed, loitering": the vessel idles where it docked."""
+
+    name = "Finished"
+    needs_nav = False
+
+
+class DockingPhase(Phase):
+    """Table II Undock/Dock: "use docking planner to move to [the] pose" (Paper G's MPC, replanned
+    from the measured state, each plan tracked by DP until the next)."""
+
+    def __init__(self, leg: Leg, *, detect_blocked: bool = False):
+        super().__init__()
+        self.leg, self.name, self.detect_blocked = leg, leg.name, detect_blocked
+        self.goal = np.array(leg.goal)
+        self.timeout_s = config.PHASE_TIMEOUT_S[leg.kind.name.lower()]
+        self.tolerance = config.DOCKED if leg.kind is LegKind.DOCK else config.AT_WAYPOINT
+
+    def _check(self, ctx: Context) -> Refusal | None:
+        if not ctx.in_water(self.goal):
+            what = "berth pose" if self.leg.kind is LegKind.DOCK else "undock pose"
+            return Refusal(f"{self.name}: the {what} is on land or outside the map.")
+        return None
+
+    def _enter(self, ctx: Context) -> None:
+        self.session = ctx.planners.docking(self.goal)
+        self.guard = AtRest(self.goal, self.tolerance)
+        self.hold = Setpoint.hold(ctx.eta)
+        self.trajectory: Trajectory | None = None
+        self.failures = self.unreachable = 0
+        self.stale = False
+        self.job: Job | None = None
+        self._replan(ctx)
+
+    def _replan(self, ctx: Context) -> None:
+        session, now, eta, nu, points = self.session, ctx.now, ctx.eta, ctx.nu, ctx.obstacle_points
+        self.job = ctx.worker.submit("docking", lambda: session.replan(now, eta, nu, points), now,
+                                     config.DOCKING_DEADLINE_S)
+
+    def pause(self, paused_s: float) -> None:
+        super().pause(paused_s)
+        self.stale = True  # the plan in use is from before the pause: hold until one from here is in
+
+    def _update(self, ctx: Context) -> Step:
+        result = self.job.result(ctx.now, ctx.lockstep) if self.job is not None else None
+        step = self._take(result) if result is not None else Step()
+        if step.trigger in ("fail", "blocked"):
+            return step
+        if self.job is None and (self.stale or self.session.due(ctx.now)):
+            if self.stale:
+                self.hold = Setpoint.hold(ctx.eta)
+            self._replan(ctx)
+        tracking = self.trajectory is not None and not self.stale
+        setpoint = _setpoint(self.trajectory.sample(ctx.now)) if tracking else self.hold
+        if tracking and self.guard.update(ctx.now, ctx.eta, ctx.nu):
+            return Step(setpoint, trigger="arrived")
+        return Step(setpoint, trigger=step.trigger, event=step.event)
+
+    def _take(self, result: PlanResult) -> Step:
+        """A replan's outcome (Paper G: a failed solve keeps the previous plan in use)."""
+        self.job = None
+        first = self.trajectory is None
+        self.unreachable = self.unreachable + 1 if result.status in UNREACHABLE else 0
+        if self.detect_blocked and self.unreachable >= config.BLOCKED_AFTER:
+            return Step(trigger="blocked", reason=f"{self.name}: the undock pose cannot be reached "
+                                                  f"({result.status.value}); joining the transit trajectory.")
+        if result:
+            self.trajectory, self.failures, self.stale = result.trajectory, 0, False
+            return Step(trigger="solved" if first else None)
+        self.failures += 1
+        reason = f"{self.name}: the docking planner failed ({result.status.value}: {result.message or 'no plan'})"
+        if result.status is PlanStatus.INVALID_START or self.failures >= config.DOCKING_FAILURES_MAX:
+            return Step(trigger="fail", reason=reason + ".")
+        return Step(event=reason + "; keeping the previous plan.")
+
+
+class Connect(DockingPhase):
+    """Paper H Fig. 8, proposed there and built here: when the undock pose cannot be reached, plan
+    from the vessel's state to a point along the transit trajectory and switch into transit there."""
+
+    def __init__(self, undock: Leg, transit: Leg):
+        super().__init__(Leg(LegKind.UNDOCK, undock.goal))
+        self.name, self.transit = "Connect", transit
+        self.timeout_s = config.PHASE_TIMEOUT_S["connect"]
+
+    def _check(self, ctx: Context) -> Refusal | None:
+        trajectory = ctx.plans.get(self.transit.state)
+        if trajectory is None:
+            return Refusal(f"Connect: the {self.transit.name} plan it joins is not ready.")
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(trajectory.eta[:, :2], axis=0).T))])
+        k = min(int(np.searchsorted(along, config.JOIN_AHEAD_M)), len(along) - 1)
+        self.join_t = float(trajectory.t[k])
+        eta = trajectory.eta[k]
+        self.goal = np.array([eta[0], eta[1], wrap_angle(eta[2])])
+        return None
+
+    def _enter(self, ctx: Context) -> None:
+        ctx.joins[self.transit.state] = self.join_t
+        super()._enter(ctx)
+
+
+class PlanTransit(Phase):
+    """Table II Plan transit: "use global transit planner to plan a trajectory" from the leg's start
+    pose to its goal (Paper F, at rest at both ends), in the background while the vessel moves."""
+
+    region = "planning"
+    needs_nav = False
+
+    def __init__(self, leg: Leg, start: tuple[float, float, float] | None):
+        super().__init__()
+        self.leg, self.name, self.start = leg, leg.plan_name, start  # start None: the vessel's pose then
+        self.needs_nav = start is None
+
+    def _enter(self, ctx: Context) -> None:
+        self.attempts = 0
+        self.request = TransitRequest(start=ctx.eta if self.start is None else np.array(self.start),
+                                      goal=np.array(self.leg.goal), wind_ne=ctx.wind_ne,
+                                      deadline_s=config.TRANSIT_DEADLINE_S)
+        self._submit(ctx)
+
+    def _submit(self, ctx: Context) -> None:
+        self.attempts += 1
+        plan, request = ctx.planners.transit, self.request
+        self.job = ctx.worker.submit("transit", lambda: plan(request), ctx.now, request.deadline_s)
+
+    def _update(self, ctx: Context) -> Step:
+        result = self.job.result(ctx.now, ctx.lockstep)
+        if result is None:
+            return Step()
+        if result:
+            ctx.plans[self.leg.state] = result.trajectory
+            return Step(trigger="planned")
+        reason = f"{self.name}: the transit planner failed ({result.status.value}: {result.message or 'no plan'})"
+        if result.status in TRANSIENT and self.attempts <= config.TRANSIT_RETRIES:
+            self._submit(ctx)
+            return Step(event=reason + "; trying once more.")
+        return Step(trigger="fail", reason=reason + ".")
+
+
+class Transit(Phase):
+    """Table II Transit: "use trajectory-tracking DP controller to track the planned trajectory"."""
+
+    def __init__(self, leg: Leg):
+        super().__init__()
+        self.leg, self.name = leg, leg.name
+
+    def _check(self, ctx: Context) -> Refusal | None:
+        if self.leg.state not in ctx.plans:
+            return Refusal(f"{self.name}: the transit plan is not ready.")
+        return None
+
+    def _enter(self, ctx: Context) -> None:
+        self.trajectory = ctx.plans[self.leg.state]
+        # Trajectory time = bus time + offset; Fig. 8's connection starts part-way along.
+        self.offset = ctx.joins.get(self.leg.state, float(self.trajectory.t[0])) - ctx.now
+        self.timeout_s = self.trajectory.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
+        self.guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
+
+    def pause(self, paused_s: float) -> None:
+        super().pause(paused_s)
+        self.offset -= paused_s
+
+    def _update(self, ctx: Context) -> Step:
+        t = ctx.now + self.offset
+        setpoint = _setpoint(self.trajectory.sample(t))
+        at_rest = self.guard.update(ctx.now, ctx.eta, ctx.nu)
+        return Step(setpoint, trigger="arrived" if at_rest and t >= self.trajectory.t[-1] else None)
+
+
+class Reorient(Phase):
+    """Table II Reorient: "use DP controller to change vessel heading to align to the second
+    trajectory": a minimum-jerk turn on the spot (control.reference) at the leg's position."""
+
+    def __init__(self, leg: Leg):
+        super().__init__()
+        self.leg, self.name = leg, leg.name
+        self.timeout_s = config.PHASE_TIMEOUT_S["reorient"]
+
+    def _enter(self, ctx: Context) -> None:
+        north, east, psi = self.leg.goal
+        psi_now = ctx.nav.psi
+        turn = wrap_angle(psi - psi_now)
+        duration = max(abs(turn) / config.REORIENT_YAW_RATE, 1.0)
+        self.turn = PoseSequence([(north, east, psi_now), (north, east, psi_now + turn)], [duration])
+        self.guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
+
+    def _update(self, ctx: Context) -> Step:
+        t = ctx.now - self.entered_t
+        at_rest = self.guard.update(ctx.now, ctx.eta, ctx.nu)
+        return Step(self.turn.sample(t), trigger="arrived" if at_rest and t >= self.turn.duration else None)
+
+
+def phases_for(legs: tuple[Leg, ...]) -> dict[str, Phase]:
+    """Every phase of a mission by machine state name (the phase and planning regions)."""
+    phases: dict[str, Phase] = {"ready": Ready(), "finished": Finished()}
+    before = None
+    for k, leg in enumerate(legs):
+        if leg.kind in (LegKind.UNDOCK, LegKind.DOCK):
+            phases[leg.state] = DockingPhase(leg, detect_blocked=k == 0 and _next_is_transit(legs))
+        elif leg.kind is LegKind.REORIENT:
+            phases[leg.state] = Reorient(leg)
+        else:
+            phases[leg.state] = Transit(leg)
+            phases[leg.plan_state] = PlanTransit(leg, before)
+        before = leg.goal
+    if _next_is_transit(legs) and legs[0].kind is LegKind.UNDOCK:
+        phases["connect"] = Connect(legs[0], legs[1])
+    return phases
+
+
+def _next_is_transit(legs: tuple[Leg, ...]) -> bool:
+    return len(legs) > 1 and legs[1].kind is LegKind.TRANSIT

@@ -1,0 +1,69 @@
+"""A vessel in the simulator under the mission runner, in-process at time scale 'max' (lockstep):
+simulator, DP node and runner on one loopback bus, with what they say recorded."""
+
+from __future__ import annotations
+
+import threading
+from collections import defaultdict
+
+import numpy as np
+from shapely.geometry import Polygon
+
+from bus import keys
+from bus.messages import ActuatorCmd, ClockAck, Event, Nav, Reference
+from bus.session import Bus
+from control.node import ControlNode
+from maps.harbour import HarbourMap
+from missions.planning import Planners
+from missions.runner import MissionRunner
+from sim.plant import SimState
+from sim.simulator import Simulator
+from sim.wind import WindSettings
+from tests.utils.waiting import wait_for
+from vessel.footprint import footprint_ned
+
+V = "milliampere"
+
+
+class Harness:
+    def __init__(self, bus: Bus, harbour: HarbourMap, planners: Planners, start, wind: WindSettings = WindSettings()):
+        self.bus, self.harbour = bus, harbour
+        self.sim = Simulator({V: SimState(eta=np.asarray(start, dtype=float))}, bus=bus, time_scale="max", wind=wind)
+        self.node = ControlNode(bus, V)
+        self.runner = MissionRunner(bus, harbour, planners, [V])
+        self.navs: list[Nav] = []
+        self.commands: list[ActuatorCmd] = []
+        self.references: list[Reference] = []
+        self.events: list[Event] = []
+        bus.subscribe(keys.nav(V), Nav, lambda _k, m: self.navs.append(m))
+        bus.subscribe(keys.actuators_cmd(V), ActuatorCmd, lambda _k, m: self.commands.append(m))
+        bus.subscribe(keys.reference(V), Reference, lambda _k, m: self.references.append(m))
+        bus.subscribe(keys.event(V), Event, lambda _k, m: self.events.append(m))
+        acks = defaultdict(threading.Event)
+        bus.subscribe(keys.CLOCK_ACK, ClockAck, lambda _k, ack: acks[ack.participant].set())
+        self.sim.step()  # the first tick: the node acts and joins the lockstep, the runner hears nav
+        wait_for(lambda: acks[self.node.participant].is_set() and self.runner.current(V) is None
+                 and self.runner.nav(V) is not None, what="the node's first ack and the runner's nav")
+
+    def run_until(self, condition, limit_s: float, chunk_s: float = 2.0) -> bool:
+        """Advance sim time in chunks until condition() holds (True) or limit_s has passed (False)."""
+        t_end = self.sim.t + limit_s
+        while self.sim.t < t_end:
+            if condition():
+                return True
+            self.sim.run_for(chunk_s)
+        return bool(condition())
+
+    def run_for(self, duration_s: float) -> None:
+        self.sim.run_for(duration_s)
+
+    def messages(self, level: str | None = None, source: str = "missions") -> list[str]:
+        return [e.message for e in self.events if e.source == source and (level is None or e.level == level)]
+
+    def min_clearance_m(self) -> float:
+        """Hull to land over every navigation sample heard (not only while a mission ran)."""
+        return min(self.harbour.land.distance(Polygon(footprint_ned(n.north, n.east, n.psi))) for n in self.navs)
+
+    def close(self) -> None:
+        self.runner.close()
+        self.node.close()
