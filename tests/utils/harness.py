@@ -60,9 +60,10 @@ class Harness:
     def messages(self, level: str | None = None, source: str = "missions") -> list[str]:
         return [e.message for e in self.events if e.source == source and (level is None or e.level == level)]
 
-    def min_clearance_m(self) -> float:
-        """Hull to land over every navigation sample heard (not only while a mission ran)."""
-        return min(self.harbour.land.distance(Polygon(footprint_ned(n.north, n.east, n.psi))) for n in self.navs)
+    def min_clearance_m(self, since_t: float = 0.0) -> float:
+        """Hull to land over every navigation sample heard from since_t on."""
+        return min(self.harbour.land.distance(Polygon(footprint_ned(n.north, n.east, n.psi)))
+                   for n in self.navs if n.t >= since_t)
 
     def close(self) -> None:
         self.runner.close()

@@ -1,0 +1,77 @@
+"""Closed-loop crossings in the simulator at time scale 'max' (lockstep): Paper H's Brattøra trial
+with its Table III poses in 3 m/s wind, and `to_berth` crossings on Ravnkloa both ways."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from tests.missions.conftest import DOCK, START, TRANSIT, UNDOCK, WIND_3, open_harness
+from tests.utils.harness import V
+from vessel.angles import wrap_angle
+
+PHASES_IN_ORDER = ["Ready", "Undock", "Transit1", "Reorient", "Transit2", "Dock", "Finished"]
+
+
+@pytest.fixture(scope="module")
+def paper_h(brattora):
+    """One Paper H crossing, shared by the assertions below (it is the expensive part)."""
+    harness, bus = open_harness(brattora, START, wind=WIND_3)
+    mission = harness.runner.create_crossing(V, UNDOCK, TRANSIT, DOCK)
+    assert harness.runner.start(mission.id) is None
+    harness.run_until(lambda: mission.terminal, limit_s=2500.0)
+    yield harness, mission
+    harness.close()
+    bus.close()
+
+
+def test_paper_h_crossing_reaches_finished_through_every_phase_in_order(paper_h):
+    harness, mission = paper_h
+    assert mission.state == "Finished" and mission.error is None
+    phases = [e.state for e in mission.history if not e.state.startswith(("Plan", "Nav"))]
+    assert phases == PHASES_IN_ORDER
+
+
+def test_paper_h_transit_is_planned_while_undocking(paper_h):
+    _, mission = paper_h
+    entry = {e.state: e for e in mission.history}
+    undock, plan_1, plan_2 = entry["Undock"], entry["PlanTransit1"], entry["PlanTransit2"]
+    # Both plans were asked for as the crossing started and were in before Undock ended (Paper H Fig. 4).
+    assert plan_1.entered_t <= undock.entered_t < plan_1.left_t <= plan_2.entered_t < plan_2.left_t < undock.left_t
+
+
+def test_paper_h_crossing_keeps_clear_of_land_and_docks_within_tolerance(paper_h):
+    harness, mission = paper_h
+    metrics = harness.runner.metrics(mission.id)
+    nav = harness.navs[-1]
+    position_error = math.hypot(nav.north - DOCK[0], nav.east - DOCK[1])
+    heading_error = abs(wrap_angle(nav.psi - DOCK[2]))
+    print(f"clearance {metrics.min_clearance_m:.2f} m, dock error {position_error:.3f} m "
+          f"{math.degrees(heading_error):.2f} deg, {metrics.elapsed_s:.0f} s, {metrics.distance_m:.0f} m, "
+          f"{metrics.energy_wh:.1f} Wh")
+    assert metrics.min_clearance_m > 0.0 and harness.min_clearance_m(since_t=mission.started_t) > 0.0
+    assert position_error <= 0.3 and math.degrees(heading_error) <= 3.0
+    # Two ~500 m legs and the harbour manoeuvres (Paper H: each leg about 520 m).
+    assert 1000.0 < metrics.distance_m < 1400.0 and metrics.energy_wh > 0.0
+
+
+def test_paper_h_crossing_drives_the_vessel_only_while_it_runs(paper_h):
+    harness, mission = paper_h
+    started, finished = mission.started_t, mission.history[-1].entered_t
+    assert harness.references and all(started <= r.t <= finished + 0.1 for r in harness.references)
+    assert harness.runner.mode(V) == "idle" and harness.node.mode.name == "IDLE"
+
+
+@pytest.mark.parametrize("start_berth, goal_berth", [("ravnkloa", "fosenkaia"), ("fosenkaia", "ravnkloa")])
+def test_to_berth_crossing_on_ravnkloa(ravnkloa, harness_factory, start_berth, goal_berth):
+    harness = harness_factory(ravnkloa, ravnkloa.berths[start_berth].eta)
+    mission = harness.runner.create_to_berth(V, goal_berth)
+    assert [leg.name for leg in mission.legs] == ["Undock", "Transit", "Dock"]
+    assert harness.runner.start(mission.id) is None
+    harness.run_until(lambda: mission.terminal, limit_s=900.0)
+    assert mission.state == "Finished", mission.error
+    goal, nav = ravnkloa.berths[goal_berth], harness.navs[-1]
+    assert math.hypot(nav.north - goal.north, nav.east - goal.east) <= 0.3
+    assert math.degrees(abs(wrap_angle(nav.psi - goal.psi))) <= 3.0
+    assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
