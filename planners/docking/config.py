@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vessel.params import PARAMS
+
 
 @dataclass(frozen=True)
 class DockingWeights:
@@ -17,7 +19,7 @@ class DockingWeights:
     q_psi: float = 20.0                      # heading cost, Table 2
     delta_m: float = 10.0                    # pseudo-Huber slope and Gaussian width δ, m, Table 2 (Paper E eq. 3)
     Q: tuple[float, float, float] = (0.0, 200.0, 100.0)  # on [u, v, r]², Table 2
-    R: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)  # on the scaled forces, Table 2
+    R: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)  # on the forces / m11, Table 2 (see R_FORCE_SCALE_N)
     k_s: float = 1.0e3                       # every slack weight, Paper E §3.1
 
 
@@ -40,11 +42,18 @@ INERTIA_SCALE = (2.5, 2.5, 5.0)
 SPEED_LIMITS = np.array([1.0, 1.0, math.radians(5.0)])
 """|u|, |v| <= 1 m/s and |r| <= 5 deg/s, Paper E §3.3."""
 
-FORCE_SCALE_N = 2389.657
-"""Choice, following Paper E eq. (2): R acts on the thruster forces divided by the surge inertia m11
-(Pedersen 2019), which G's Table 2 (R = I) leaves implicit. With raw newtons R = I would outweigh every
-other term a thousandfold; with f/m11 a full 500 N push costs 0.04 a second, so the plan uses thrust
-freely within |f| <= f_max and the velocity limits, as in Paper E's trials."""
+R_FORCE_SCALE_N = PARAMS.inertia.m11
+"""Choice, following Paper E eq. (2): R acts on the thruster forces divided by the surge inertia m11,
+a scaling G's Table 2 (R = I) leaves implicit. With raw newtons R = I would outweigh every other term
+a thousandfold; per m11 a full push costs little, so the plan uses thrust freely within its limits,
+as in Paper E's trials."""
+
+PLANNING_FORCE_MAX_N = 150.0
+"""Choice: the plan's |f_j| <= f_max per thruster (Paper E eq. 7, whose f_max has no value). The
+thrusters give 500 N (Pedersen 2019); the plan takes 150 N of it and leaves the rest to the DP
+controller, for 5 m/s gusts (about 150 N on the hull) and for the azimuth turns the planning model
+leaves out: reversing a thruster takes 5 s at 35 deg/s, during which a plan braking at full thrust
+is not followed, and the vessel overshot into the quay in closed loop at 250 N and 500 N."""
 
 HALF_PLANES = 8
 """K, the convex set's rows kept for the OCP (a fixed NLP size), Paper G Table 2."""
@@ -57,6 +66,17 @@ REPLAN_PERIOD_S = 10.0
 
 MIN_REPLAN_PERIOD_S = 1.0
 """Choice (issue 6): the fastest replanning the loop accepts."""
+
+SET_MARGIN_M = 0.3
+"""Choice: the OCP keeps the footprint this far inside the convex set (the back-off Paper G §IV-A
+allows, its value a gap there), room for the DP controller's tracking error. It must stay below a
+berth's clearance from the quay (0.5 m at Brattøra, maps/data), or the berth cannot be reached."""
+
+MAPPED_TOLERANCE_M = 1.0
+"""Choice: an obstacle point this close to mapped land is the map's own coast, already an edge."""
+
+POINT_CELL_M = 1.0
+"""Choice: unmapped obstacle points are thinned to one per cell of this size before set generation."""
 
 INACTIVE_ROW_B_M = 1.0
 """Choice: a set with fewer than K rows is padded with 0ᵀp <= 1, which no pose can violate."""

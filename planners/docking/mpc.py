@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from functools import cache
 
 import numpy as np
+import shapely
 from shapely.geometry import Point
 
 from maps import HarbourMap
@@ -86,7 +87,7 @@ class DockingMPC:
         if not harbour.water.contains(Point(eta[0], eta[1])):
             return PlanResult(PlanStatus.INVALID_START, None, message="The vessel's position is not in water; the planner needs a start in the harbour.")
         started = time.perf_counter()
-        self.convex_set = self._next_set(now, eta[:2], points)
+        self.convex_set = self._next_set(now, eta[:2], unmapped_points(points, harbour))
         set_s = time.perf_counter() - started
         x0 = np.concatenate([self._continuous(now, eta), nu])
         A, b = _padded(self.convex_set, config.HALF_PLANES)
@@ -147,10 +148,23 @@ class DockingMPC:
                                         f"goal, which lies outside the reachable convex set.{bent}")
 
 
+def unmapped_points(points: np.ndarray, harbour: HarbourMap) -> np.ndarray:
+    """The obstacle points the map does not explain, thinned to one per grid cell (the nearest the
+    vessel is not needed: any point of a cell stands for it). Choice: Paper G fuses map and lidar as a
+    union, but a straight quay seen as hundreds of points gives as many non-redundant half-planes, and
+    the K = 8 nearest then all come from one stretch of coast, dropping the map's other edges."""
+    if not len(points):
+        return points
+    far = shapely.distance(harbour.land, shapely.points(points)) > config.MAPPED_TOLERANCE_M
+    _, first = np.unique(np.floor(points[far] / config.POINT_CELL_M), axis=0, return_index=True)
+    return points[far][np.sort(first)]
+
+
 def _padded(convex: ConvexSet, rows: int) -> tuple[np.ndarray, np.ndarray]:
-    """A and b with exactly `rows` rows: missing ones are 0ᵀp <= 1, the nearest kept (Paper G: fixed K)."""
+    """A and b backed off by the margin (rows are unit normals, Paper G §IV-A), with exactly `rows`
+    rows: missing ones are 0ᵀp <= 1 (Paper G: a fixed K)."""
     A, b = np.zeros((rows, 2)), np.full(rows, config.INACTIVE_ROW_B_M)
-    A[:len(convex.A)], b[:len(convex.b)] = convex.A[:rows], convex.b[:rows]
+    A[:len(convex.A)], b[:len(convex.b)] = convex.A[:rows], convex.b[:rows] - config.SET_MARGIN_M
     return A, b
 
 

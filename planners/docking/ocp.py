@@ -77,7 +77,7 @@ class DockingOCP:
         self.weights, self.transcription = weights, transcription
         N, d, h = transcription.intervals, transcription.degree, transcription.step_s
         K, w = config.HALF_PLANES, weights
-        f_max = PARAMS.thrusters.force_max
+        f_max = config.PLANNING_FORCE_MAX_N
         opti = ca.Opti()
         self._variables: list[_Block] = []
         self._constraints: list[_Block] = []
@@ -109,7 +109,7 @@ class DockingOCP:
             distance_sq = (north - goal[0]) ** 2 + (east - goal[1]) ** 2
             position = w.delta_m**2 * (ca.sqrt(1 + distance_sq / w.delta_m**2) - 1)          # eq. (12)
             heading = (1 - ca.cos(psi - goal[2])) / 2 * ca.exp(-distance_sq / (2 * w.delta_m**2))  # eq. (13)
-            forces = u * (f_max / config.FORCE_SCALE_N)
+            forces = u * (f_max / config.R_FORCE_SCALE_N)
             return (w.q_xy * position + w.q_psi * heading + ca.sum1(ca.DM(w.Q) * nu**2)
                     + ca.sum1(ca.DM(w.R) * forces**2))
 
@@ -184,7 +184,7 @@ class DockingOCP:
         x = np.concatenate([np.concatenate([X[:, :N, None], Xc.reshape(NX, N, d)], axis=2)
                             .reshape(NX, -1), X[:, N:]], axis=1).T
         forces = np.repeat(U, d + 1, axis=1).T
-        forces = np.concatenate([forces, forces[-1:]]) * PARAMS.thrusters.force_max
+        forces = np.concatenate([forces, forces[-1:]]) * config.PLANNING_FORCE_MAX_N
         x_dot = np.asarray(self._model.map(len(t))(x.T, forces.T)).T
         return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S[:, 1:].max()),
                            return_status=stats["return_status"], success=bool(stats["success"]),
