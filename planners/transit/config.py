@@ -1,0 +1,84 @@
+"""Every parameter of the transit planner in one place: Paper F's values, cited, and ours, marked as choices.
+
+Paper F = Bitar et al., "Two-stage optimized trajectory planning for ASVs under polygonal obstacle
+constraints", IEEE Access 2020 (thesis lines 2861-3493).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+# ---- motion primitives (Paper F Table 1: name, length L m, turn angle chi rad; right = positive)
+PRIMITIVES = (
+    ("extra long straight", 200.0, 0.0),
+    ("long straight", 100.0, 0.0),
+    ("medium right", 50.0, math.radians(30)),
+    ("medium left", 50.0, math.radians(-30)),
+    ("medium straight", 50.0, 0.0),
+    ("short right", 25.0, math.radians(30)),
+    ("short left", 25.0, math.radians(-30)),
+    ("short slight right", 25.0, math.radians(15)),
+    ("short slight left", 25.0, math.radians(-15)),
+    ("short straight", 25.0, 0.0),
+    ("tiny straight", 10.0, 0.0),
+)
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """Paper F Table 2: velocity and force bounds of primitives and stage 2."""
+
+    u_nom: float = 1.5                    # m/s, nominal primitive speed
+    u_min: float = 0.0                    # m/s, no reversing
+    u_max: float = 2.5                    # m/s
+    v_max: float = 1.5                    # m/s
+    r_max: float = math.radians(5.0)      # rad/s
+    X_min: float = -1000.0                # N
+    X_max: float = 1000.0                 # N
+    Y_max: float = 1000.0                 # N
+    N_max: float = 1800.0                 # N m
+
+
+BOUNDS = Bounds()
+
+# ---- cost-to-go weights (Paper F eq. 12): 1000 on normalised v², r²; 100 on normalised X², Y², N²
+VELOCITY_WEIGHT = 1000.0
+FORCE_WEIGHT = 100.0
+ABS_SMOOTHING_W = 1.0
+"""Choice: |a| ~ sqrt(a² + ε²) - ε with ε in watts, so |ν_i τ_i| is smooth for Ipopt (Paper F: 'smoothed')."""
+
+# ---- search (Paper F §III-B, §III-D)
+GRID_M = 10.0                             # r_p, positional resolution
+HEADING_BIN = math.radians(15.0)          # r_h: not stated in Paper F; the primitives' angles are its multiples
+CLEARANCE_M = 10.0                        # r_c, clearance radius; a map may set its own (`TransitProblem.clearance_m`)
+RASTER_M = 1.0
+"""Choice: cell size of the clearance raster that the search's collision checks look up."""
+TURN_RATE = math.radians(2.5)
+"""Choice: yaw rate (rad/s, half of r_ub) of the warm start's turns on the spot at the start and goal."""
+NONHOLONOMIC_HALF_WIDTH_M = 100.0
+"""Choice: the obstacle-free nonholonomic heuristic table covers ±this about the goal (Paper F: 'limited')."""
+PRIMITIVE_STEP_S = 1.0
+"""Choice: shooting interval of the primitive OCPs (Paper F does not say; h* of stage 2)."""
+
+# ---- stage 2 (Paper F §IV)
+MAX_HALF_PLANES = 12                      # m_k <= 12, Paper F §IV-A
+STEP_S = 1.0                              # h*, Paper F §IV-B; N = floor(t_f*/h*) + 1
+COLLOCATION_DEGREE = 3                    # Legendre points per interval, Paper F §IV-B
+MU_INIT_WARM = 1e-6                       # Ipopt mu_init for a warm start, Paper F §IV-B
+INTERVAL_CLASSES = (100, 200, 300, 400, 500, 600, 800, 1000, 1200)
+"""Choice: the fixed interval counts a stage-2 solver is built for. A plan takes the smallest class with
+N >= floor(t_f*/h*) + 1 (so h = t_f/N <= h*); each class is built once (about 10 s of CPU at N = 500,
+mostly CasADi expanding the NLP to SX for fast derivatives) and then re-solved with new parameters.
+Coarse classes, so that a harbour's legs share a solver."""
+IPOPT_TOL = 1e-6
+"""Choice: Ipopt's convergence tolerance (Paper F gives no other Ipopt option)."""
+IPOPT_MAX_ITER = 1000
+"""Choice: a cold start needs several hundred iterations; the deadline stops it earlier."""
+OUTPUT_STEP_S = 0.5
+"""Choice: the returned trajectory is sampled every this many seconds along the collocation polynomials."""
+
+# ---- Paper C baseline (thesis lines 1473-1863, Table 2)
+PAPER_C_ACCEPTANCE_M = 10.0               # R_acc, radius of acceptance of the circular-arc connection
+PAPER_C_RK4_STEPS = 1                     # K_ocp, RK4 steps per shooting interval
+

@@ -1,0 +1,44 @@
+"""The transit planning query (OMPL's problem): map, start and goal poses, wind, clearance.
+
+    TransitProblem(harbour, start, goal, wind_ne=(0, 0), clearance_m=r_c)
+    check_poses(problem) -> (PlanStatus, sentence) | None     start/goal outside the map, on land, too near land
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from maps import HarbourMap
+from planners.transit.clearance import distance_to_obstacles
+from planners.transit.config import CLEARANCE_M
+from planners.types import PlanStatus
+
+
+@dataclass(frozen=True)
+class TransitProblem:
+    harbour: HarbourMap
+    start: np.ndarray                        # [north, east, psi] m, m, rad
+    goal: np.ndarray
+    wind_ne: tuple[float, float] = (0.0, 0.0)  # air velocity it blows towards, m/s (vessel.wind)
+    clearance_m: float = CLEARANCE_M          # r_c, Paper F §III-D; per map if its quays call for it
+
+
+def check_poses(problem: TransitProblem) -> tuple[PlanStatus, str] | None:
+    """The first of start and goal that cannot be planned from or to, with one sentence saying why."""
+    harbour = problem.harbour
+    for name, pose, status in (("start", problem.start, PlanStatus.INVALID_START),
+                               ("goal", problem.goal, PlanStatus.INVALID_GOAL)):
+        where = f"The {name} ({pose[0]:.1f}, {pose[1]:.1f})"
+        point = shapely.Point(pose[0], pose[1])
+        if not harbour.boundary.contains(point):
+            return status, f"{where} is outside the map '{harbour.id}'; give a pose inside its boundary."
+        if harbour.land.contains(point):
+            return status, f"{where} is on land in the map '{harbour.id}'; give a pose in water."
+        distance = distance_to_obstacles(harbour, pose[:2])
+        if distance < problem.clearance_m:
+            return status, (f"{where} is {distance:.1f} m from land or the map's edge, closer than the "
+                            f"{problem.clearance_m:g} m clearance; move it farther out.")
+    return None

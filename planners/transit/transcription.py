@@ -1,0 +1,107 @@
+"""Transcriptions of an optimal-control problem into Opti constraints (rockit's `ocp.method(...)`).
+
+    Collocation(degree)          direct collocation, Legendre points (Paper F §IV-B)
+    MultipleShooting(rk4_steps)  multiple shooting with RK4 (Paper C eqs. 17-23)
+    discretize(opti, method, f, L, X, U, h, p) -> Discretization(objective, points, X, collocation, tau)
+    set_state_guess(opti, discretization, X_guess)   X_guess (nx, N+1), interpolated onto the points
+
+f(x, u, p) -> x_dot and L(x, u, p) -> stage cost act on one instant (SX columns); p are parameters (the
+wind). X is (nx, N+1) at the interval boundaries, U (nu, N) piecewise constant, h the interval length
+(a number or an expression, for free final time). One interval is one SX function mapped over the N
+intervals, so CasADi differentiates one small function instead of the expanded whole, which keeps
+building the solver to about a second and the derivatives cheap.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Collocation:
+    degree: int = 3
+
+
+@dataclass(frozen=True)
+class MultipleShooting:
+    rk4_steps: int = 1
+
+
+Method = Collocation | MultipleShooting
+
+
+@dataclass(frozen=True)
+class Discretization:
+    objective: ca.MX
+    points: ca.MX            # (nx, M): every point at which the state is represented
+    X: ca.MX                 # (nx, N+1) interval boundaries
+    Xc: ca.MX | None = None  # (nx, degree N) collocation states, interval k in columns degree k ...
+    tau: tuple = ()          # positions of the collocation points in an interval, (0, 1)
+
+
+def discretize(opti: ca.Opti, method: Method, f: Callable, L: Callable, X, U, h, p) -> Discretization:
+    nx, nu, N = X.shape[0], U.shape[0], U.shape[1]
+    x, u, hs, ps = ca.SX.sym("x", nx), ca.SX.sym("u", nu), ca.SX.sym("h"), ca.SX.sym("p", p.shape[0])
+    spread = (ca.repmat(h, 1, N), ca.repmat(p, 1, N))
+    if isinstance(method, Collocation):
+        d = method.degree
+        tau, C, D, B = collocation_coefficients(d)
+        xc = ca.SX.sym("xc", nx, d)
+        points = [x] + [xc[:, j] for j in range(d)]
+        residual = ca.vertcat(*[hs * f(points[r], u, ps) - sum(C[j, r] * points[j] for j in range(d + 1))
+                                for r in range(1, d + 1)])
+        cost = sum(B[r] * hs * L(points[r], u, ps) for r in range(1, d + 1))
+        end = sum(D[j] * points[j] for j in range(d + 1))
+        interval = ca.Function("collocation_interval", [x, xc, u, hs, ps], [residual, end, cost]).map(N)
+        Xc = opti.variable(nx, d * N)
+        residuals, ends, costs = interval(X[:, :-1], Xc, U, *spread)
+        opti.subject_to(ca.vec(residuals) == 0)
+        opti.subject_to(ca.vec(X[:, 1:] - ends) == 0)
+        return Discretization(ca.sum2(costs), ca.horzcat(X, Xc), X, Xc, tuple(tau[1:]))
+    # Paper C: x_{k+1} = RK4(x_k, u_k), the cost integrated by the same RK4 stages (eqs. 18-21).
+    xs, cost, dt = x, 0, hs / method.rk4_steps
+    for _ in range(method.rk4_steps):
+        k1 = f(xs, u, ps)
+        k2 = f(xs + dt / 2 * k1, u, ps)
+        k3 = f(xs + dt / 2 * k2, u, ps)
+        k4 = f(xs + dt * k3, u, ps)
+        cost += dt / 6 * (L(xs, u, ps) + 2 * L(xs + dt / 2 * k1, u, ps) + 2 * L(xs + dt / 2 * k2, u, ps)
+                          + L(xs + dt * k3, u, ps))
+        xs = xs + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    interval = ca.Function("rk4_interval", [x, u, hs, ps], [xs, cost]).map(N)
+    ends, costs = interval(X[:, :-1], U, *spread)
+    opti.subject_to(ca.vec(X[:, 1:] - ends) == 0)
+    return Discretization(ca.sum2(costs), X, X)
+
+
+def collocation_coefficients(degree: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """tau = [0, Legendre roots]; C[j, r] = l_j'(tau_r), D[j] = l_j(1), B[j] = int_0^1 l_j (Lagrange basis l_j)."""
+    tau = np.array([0.0] + ca.collocation_points(degree, "legendre"))
+    C, D, B = np.zeros((degree + 1, degree + 1)), np.zeros(degree + 1), np.zeros(degree + 1)
+    for j in range(degree + 1):
+        basis = np.poly1d([1.0])
+        for r in range(degree + 1):
+            if r != j:
+                basis *= np.poly1d([1.0, -tau[r]]) / (tau[j] - tau[r])
+        D[j] = basis(1.0)
+        C[j] = np.polyder(basis)(tau)
+        B[j] = np.polyint(basis)(1.0)
+    return tau, C, D, B
+
+
+def set_state_guess(opti: ca.Opti, d: Discretization, X_guess: np.ndarray) -> None:
+    """Initial values of the boundary states and, linearly interpolated, of the collocation states."""
+    opti.set_initial(d.X, X_guess)
+    if d.Xc is not None:
+        columns = [(1 - tau) * X_guess[:, :-1] + tau * X_guess[:, 1:] for tau in d.tau]
+        opti.set_initial(d.Xc, np.stack(columns, axis=2).reshape(X_guess.shape[0], -1))
+
+
+def collocation_states(d: Discretization, Xc_value: np.ndarray) -> list[np.ndarray]:
+    """The solved collocation states, one (nx, N) array per collocation point."""
+    n = len(d.tau)
+    return [Xc_value[:, j::n] for j in range(n)]
