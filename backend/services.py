@@ -22,6 +22,8 @@ from bus.session import Bus, BusConfig
 from control.node import ControlNode
 from maps.harbour import HarbourMap
 from maps.loader import load_map
+from missions.planning import default_planners
+from missions.runner import MissionRunner
 from sim.plant import SimState
 from sim.simulator import Simulator
 
@@ -45,6 +47,8 @@ class Services:
     view3d: View3D | None = None
     simulator: Simulator | None = None
     control_nodes: list[ControlNode] = field(default_factory=list)
+    runner: MissionRunner | None = None
+    """The mission runner (missions/): crossings, safe mode, manual control; vessel mode and mission."""
     states: dict[str, VesselState] = field(default_factory=dict)
     """The latest public state per vessel, made once per navigation message."""
 
@@ -56,6 +60,7 @@ class Services:
         db = Database(database_url(settings.data_dir, settings.database_url))
         services = cls(settings, bus, harbour, Telemetry(bus, settings.vessels),
                        Broadcaster(asyncio.get_running_loop()), db)
+        services.runner = MissionRunner(bus, harbour, default_planners(harbour), settings.vessels)
         services.telemetry.listeners += [services._broadcast, services._persist]
         if settings.viser_port:
             services.view3d = View3D(harbour, settings.host, settings.viser_port)
@@ -79,7 +84,7 @@ class Services:
     def _broadcast(self, vessel: str, kind: str, message) -> None:
         """Each nav message makes the vessel's public state once, for every reader and client."""
         if kind == "nav":
-            state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour)
+            state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour, self.runner)
             payload = {"type": "state", **state.model_dump(mode="json")}
         elif kind == "traffic":
             payload = {"type": "traffic", "t": message.t,
@@ -109,6 +114,7 @@ class Services:
                                  "is it running?") from error
 
     def close(self) -> None:
+        self.runner.close()
         for node in self.control_nodes:
             node.close()
         if self.simulator is not None:

@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import math
 
-from backend.api.schemas import (Pose, PosePublic, TargetPublic, ThrusterPublic, Velocity, VesselState, WindPublic,
-                                 heading_deg_from)
+from backend.api.schemas import (HistoryEntryPublic, MissionMetrics, MissionPublic, MissionRef, Pose, PosePublic,
+                                 TargetPublic, ThrusterPublic, TrajectoryPointPublic, TrajectoryPublic, Velocity,
+                                 VesselState, WindPublic, heading_deg_from)
 from backend.telemetry import Telemetry
 from bus.messages import TargetState, Wind
 from maps.geodesy import ned_to_wgs84
 from maps.harbour import HarbourMap
+from missions.mission import Mission
+from missions.runner import MissionRunner
+from planners.types import Trajectory
 
 
 def wind_public(wind: Wind) -> WindPublic:
@@ -22,7 +26,31 @@ def target_public(target: TargetState) -> TargetPublic:
                         speed=target.speed, course_deg=course_deg, length_m=target.length, beam_m=target.beam)
 
 
-def vessel_state(vessel: str, telemetry: Telemetry, harbour: HarbourMap) -> VesselState | None:
+def trajectory_public(trajectory: Trajectory, status: str, solve_time_s: float | None = None) -> TrajectoryPublic:
+    points = [TrajectoryPointPublic(t=t, north=eta[0], east=eta[1], heading_deg=heading_deg_from(eta[2]),
+                                    u=nu[0], v=nu[1], r_deg_s=math.degrees(nu[2]))
+              for t, eta, nu in zip(trajectory.t, trajectory.eta, trajectory.nu)]
+    return TrajectoryPublic(points=points, duration_s=trajectory.duration_s, energy_wh=trajectory.energy_wh,
+                            length_m=trajectory.length_m, solve_time_s=solve_time_s, status=status)
+
+
+def mission_ref(mission: Mission | None) -> MissionRef | None:
+    return None if mission is None else MissionRef(id=mission.id, state=mission.state)
+
+
+def mission_public(mission: Mission, runner: MissionRunner) -> MissionPublic:
+    metrics, plan = runner.metrics(mission.id), mission.plan
+    return MissionPublic(
+        id=mission.id, vessel=mission.vessel, kind=mission.kind, state=mission.state,
+        active_states=mission.active_states,
+        history=[HistoryEntryPublic(state=e.state, entered_t=e.entered_t, left_t=e.left_t) for e in mission.history],
+        plan=None if plan is None else trajectory_public(plan, "exact"),
+        metrics=MissionMetrics(elapsed_s=metrics.elapsed_s, distance_m=metrics.distance_m, energy_wh=metrics.energy_wh,
+                               min_clearance_m=None if math.isinf(metrics.min_clearance_m) else metrics.min_clearance_m),
+        error=mission.error)
+
+
+def vessel_state(vessel: str, telemetry: Telemetry, harbour: HarbourMap, runner: MissionRunner) -> VesselState | None:
     """The vessel's latest state, or None before its first navigation message."""
     heard = telemetry.vessels.get(vessel)
     if heard is None or heard.nav is None:
@@ -36,7 +64,7 @@ def vessel_state(vessel: str, telemetry: Telemetry, harbour: HarbourMap) -> Vess
         velocity=Velocity(u=nav.u, v=nav.v, r_deg_s=math.degrees(nav.r)),
         thrusters=[ThrusterPublic(azimuth_deg=heading_deg_from(th.azimuth), force_n=th.force, rpm=th.rpm)
                    for th in (actuators.thrusters if actuators else ())],
-        mode="idle",
-        mission=None,
+        mode=runner.mode(vessel),
+        mission=mission_ref(runner.current(vessel)),
         wind=None if wind is None else wind_public(wind),
     )

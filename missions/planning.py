@@ -1,6 +1,7 @@
 """Planners off the 10 Hz path: jobs on worker threads, with results timed by the bus clock.
 
-    Planners(transit, docking)              the planner functions a mission uses (real ones: `default_planners`)
+    Planners(transit, docking)              the planner functions a mission uses
+    default_planners(harbour) -> Planners   Paper F's transit planner and Paper G's docking MPC
     PlanWorker.submit(kind, fn, now) -> Job     run fn() on a worker thread
     Job.result(now, lockstep) -> PlanResult | None
     PlanWorker.wait_due(now, keepalive)     at time scale 'max': wait for every job due by now
@@ -25,7 +26,11 @@ from typing import Callable, Literal, Protocol
 
 import numpy as np
 
+from maps.harbour import HarbourMap
 from missions.config import LOCKSTEP_LATENCY_S, PLANNER_GRACE_S
+from planners.docking import DockingMPC, DockingProblem
+from planners.transit.planner import plan_transit
+from planners.transit.problem import TransitProblem
 from planners.types import PlanResult, PlanStatus
 
 Kind = Literal["transit", "docking"]
@@ -55,6 +60,14 @@ class DockingSession(Protocol):
 class Planners:
     transit: Callable[[TransitRequest], PlanResult]
     docking: Callable[[np.ndarray], DockingSession]  # goal -> a session replanned towards it
+
+
+def default_planners(harbour: HarbourMap) -> Planners:
+    def transit(request: TransitRequest) -> PlanResult:
+        problem = TransitProblem(harbour, request.start, request.goal, wind_ne=tuple(request.wind_ne))
+        return plan_transit(problem, deadline_s=request.deadline_s)
+
+    return Planners(transit=transit, docking=lambda goal: DockingMPC(DockingProblem(harbour, goal)))
 
 
 class Job:

@@ -48,6 +48,10 @@ NAV_WAIT_S = 1.0
 """Wall seconds a lockstep tick waits for its instant's navigation message before going on without."""
 
 
+class UnknownVessel(LookupError):
+    pass
+
+
 @dataclass
 class _Vessel:
     nav: Nav | None = None
@@ -117,7 +121,9 @@ class MissionRunner:
             mission.machine.after_state_change.append(lambda _event, m=mission: self._on_mission_transition(m))
             self._missions[mission.id] = mission
             self._metrics[mission.id] = Metrics(self.harbour.land)
-            self._vessels[vessel].mission = mission
+            v = self._vessels[vessel]
+            if v.mission is None or not v.mission.running:  # a running mission stays the vessel's own
+                v.mission = mission
             return mission
 
     def mission(self, mission_id: str) -> Mission | None:
@@ -133,10 +139,15 @@ class MissionRunner:
         return self._vessel(vessel).nav
 
     def current(self, vessel: str) -> Mission | None:
-        return self._vessel(vessel).mission
+        """The vessel's latest mission (created or started), whatever its state; None if it has none."""
+        v = self._vessels.get(vessel)
+        return None if v is None else v.mission
 
     def mode(self, vessel: str) -> VesselModeName:
-        v = self._vessel(vessel)
+        """CONTRACT.md vessel mode; a vessel the runner does not drive is idle."""
+        v = self._vessels.get(vessel)
+        if v is None:
+            return "idle"
         return "safe" if v.safe else "auto" if v.mission is not None and v.mission.running else "idle"
 
     # ---- commands (each a Refusal sentence or None)
@@ -158,7 +169,10 @@ class MissionRunner:
     def abort(self, mission_id: str) -> Refusal | None:
         with self._lock:
             mission = self._missions[mission_id]
-            return mission.abort(self._now, "Aborted by the operator.")
+            refusal = mission.abort(self._now, "Aborted by the operator.")
+            if refusal is None and not self._vessels[mission.vessel].safe:
+                self._publish_mode(mission.vessel, "idle", "Mission aborted by the operator.")
+            return refusal
 
     def safe_mode(self, vessel: str, reason: str) -> None:
         """CONTRACT.md: from any state, at once: autonomy stops, the vessel takes manual commands."""
@@ -199,7 +213,7 @@ class MissionRunner:
 
     def _vessel(self, vessel: str) -> _Vessel:
         if vessel not in self._vessels:
-            raise KeyError(vessel)
+            raise UnknownVessel(f"Unknown vessel '{vessel}'; the runner drives {', '.join(self._vessels)}.")
         return self._vessels[vessel]
 
     def _on_nav(self, key: str, nav: Nav) -> None:

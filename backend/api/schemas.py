@@ -155,3 +155,116 @@ class AuditEntry(Schema):
     status: int
     accepted: bool
     detail: str | None
+
+
+# ---- missions (CONTRACT.md `POST /missions`, `GET /missions/{id}`)
+
+class TrajectoryPointPublic(Schema):
+    t: float = Field(description="s")
+    north: float
+    east: float
+    heading_deg: float
+    u: float
+    v: float
+    r_deg_s: float
+
+
+class TrajectoryPublic(Schema):
+    points: list[TrajectoryPointPublic]
+    duration_s: float
+    energy_wh: float
+    length_m: float
+    solve_time_s: float | None
+    status: str
+
+
+class CrossingPoses(Schema):
+    undock: Pose
+    transit: list[Pose] = Field(default_factory=list, max_length=50,
+                                description="a pose at the position of the one before is a turn on the spot (Reorient)")
+    dock: Pose
+
+
+class MissionCreate(Schema):
+    vessel: str = Field(examples=["milliampere"])
+    kind: Literal["crossing", "waypoints"]
+    to_berth: str | None = Field(None, description="crossing: a berth id of the map; the poses are derived")
+    poses: CrossingPoses | None = Field(None, description="crossing: explicit poses, as in Paper H Table III")
+    waypoints: list[Pose] | None = Field(None, min_length=1, max_length=50)
+
+    @model_validator(mode="after")
+    def _one_shape(self) -> "MissionCreate":
+        if self.kind == "crossing" and ((self.to_berth is None) == (self.poses is None) or self.waypoints):
+            raise ValueError("a crossing gives exactly one of 'to_berth' or 'poses', and no 'waypoints'")
+        if self.kind == "waypoints" and (not self.waypoints or self.to_berth or self.poses):
+            raise ValueError("a waypoint mission gives 'waypoints' only")
+        return self
+
+
+class HistoryEntryPublic(Schema):
+    state: str
+    entered_t: float
+    left_t: float | None
+
+
+class MissionMetrics(Schema):
+    elapsed_s: float
+    distance_m: float
+    energy_wh: float = Field(description="thrusters' mechanical work |nu|^T |tau| (Paper F eq. 12)")
+    min_clearance_m: float | None = Field(description="hull to land; null before the first navigation")
+
+
+class MissionPublic(Schema):
+    id: str
+    vessel: str
+    kind: Literal["crossing", "waypoints"]
+    state: str
+    active_states: list[str]
+    history: list[HistoryEntryPublic]
+    plan: TrajectoryPublic | None
+    metrics: MissionMetrics
+    error: str | None
+
+
+class MissionsPublic(Schema):
+    data: list[MissionPublic]
+    count: int
+
+
+class SafeModeRequest(Schema):
+    reason: str = Field(min_length=1, max_length=300, examples=["Kayak ahead."])
+
+
+class ManualCommandRequest(Schema):
+    surge_n: float = Field(ge=-1000.0, le=1000.0)
+    sway_n: float = Field(ge=-1000.0, le=1000.0)
+    yaw_nm: float = Field(ge=-1800.0, le=1800.0)
+    hold_s: float = Field(1.0, gt=0.0, le=10.0, description="s of vessel time it acts for (dead man)")
+
+
+class VesselModePublic(Schema):
+    vessel: str
+    mode: Literal["auto", "safe", "idle"]
+    mission: MissionRef | None
+
+
+# ---- plans (CONTRACT.md `POST /plans/transit`)
+
+class TransitPlanCreate(Schema):
+    map: str = Field(examples=["brattora"])
+    start: Pose
+    goal: Pose
+    wind: WindPublic | None = Field(None, description="the wind to plan for (its gusts are ignored); none: calm")
+    clearance_m: float = Field(10.0, ge=0.0, le=100.0,
+                               description="r_c: the control origin keeps this far from land (Paper F: 10 m)")
+    time_budget_s: float = Field(60.0, gt=0.0, le=600.0,
+                                 description="wall-clock budget; a plan not done by then has status 'timeout'")
+
+
+class PlanStages(Schema):
+    search_s: float = Field(description="stage 1, the warm-start search, wall s")
+    ocp_s: float = Field(description="stage 2, the optimisation, wall s")
+
+
+class TransitPlanPublic(TrajectoryPublic):
+    stages: PlanStages

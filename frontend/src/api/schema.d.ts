@@ -64,6 +64,81 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/missions": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Missions */
+        get: operations["list_missions_api_v1_missions_get"];
+        put?: never;
+        /**
+         * Create Mission
+         * @description A crossing (Paper H: undock, transit, dock) or a waypoint mission, in state Ready.
+         */
+        post: operations["create_mission_api_v1_missions_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/missions/{mission_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Get Mission */
+        get: operations["get_mission_api_v1_missions__mission_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/missions/{mission_id}/abort": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Abort Mission
+         * @description The mission fails with 'Aborted by the operator.'; the vessel stops and holds position (idle).
+         */
+        post: operations["abort_mission_api_v1_missions__mission_id__abort_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/missions/{mission_id}/start": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** Start Mission */
+        post: operations["start_mission_api_v1_missions__mission_id__start_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/sim": {
         parameters: {
             query?: never;
@@ -197,6 +272,67 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/vessels/{vessel_id}/manual": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Manual
+         * @description A dead-man command: it acts for hold_s seconds of vessel time, then the thrusters idle.
+         */
+        post: operations["manual_api_v1_vessels__vessel_id__manual_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/vessels/{vessel_id}/rearm": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Rearm
+         * @description Leave safe mode: the mission is aborted and the vessel is idle (DP holds where it is).
+         */
+        post: operations["rearm_api_v1_vessels__vessel_id__rearm_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/vessels/{vessel_id}/safe-mode": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Safe Mode
+         * @description Paper H's safe mode, from any state, at once: autonomy stops, the mission's state becomes
+         *     SafeMode, DP is off and the thrusters take manual commands only (idle without one).
+         */
+        post: operations["safe_mode_api_v1_vessels__vessel_id__safe_mode_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/vessels/{vessel_id}/state": {
         parameters: {
             query?: never;
@@ -262,6 +398,16 @@ export interface components {
             /** Time Scale */
             time_scale: number | "max";
         };
+        /** CrossingPoses */
+        CrossingPoses: {
+            dock: components["schemas"]["Pose"];
+            /**
+             * Transit
+             * @description a pose at the position of the one before is a turn on the spot (Reorient)
+             */
+            transit?: components["schemas"]["Pose"][];
+            undock: components["schemas"]["Pose"];
+        };
         /** EventPublic */
         EventPublic: {
             /**
@@ -304,12 +450,104 @@ export interface components {
             /** Version */
             version: string;
         };
+        /** HistoryEntryPublic */
+        HistoryEntryPublic: {
+            /** Entered T */
+            entered_t: number;
+            /** Left T */
+            left_t: number | null;
+            /** State */
+            state: string;
+        };
+        /** ManualCommandRequest */
+        ManualCommandRequest: {
+            /**
+             * Hold S
+             * @description s of vessel time it acts for (dead man)
+             * @default 1
+             */
+            hold_s: number;
+            /** Surge N */
+            surge_n: number;
+            /** Sway N */
+            sway_n: number;
+            /** Yaw Nm */
+            yaw_nm: number;
+        };
+        /** MissionCreate */
+        MissionCreate: {
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "crossing" | "waypoints";
+            /** @description crossing: explicit poses, as in Paper H Table III */
+            poses?: components["schemas"]["CrossingPoses"] | null;
+            /**
+             * To Berth
+             * @description crossing: a berth id of the map; the poses are derived
+             */
+            to_berth?: string | null;
+            /**
+             * Vessel
+             * @example milliampere
+             */
+            vessel: string;
+            /** Waypoints */
+            waypoints?: components["schemas"]["Pose"][] | null;
+        };
+        /** MissionMetrics */
+        MissionMetrics: {
+            /** Distance M */
+            distance_m: number;
+            /** Elapsed S */
+            elapsed_s: number;
+            /**
+             * Energy Wh
+             * @description thrusters' mechanical work |nu|^T |tau| (Paper F eq. 12)
+             */
+            energy_wh: number;
+            /**
+             * Min Clearance M
+             * @description hull to land; null before the first navigation
+             */
+            min_clearance_m: number | null;
+        };
+        /** MissionPublic */
+        MissionPublic: {
+            /** Active States */
+            active_states: string[];
+            /** Error */
+            error: string | null;
+            /** History */
+            history: components["schemas"]["HistoryEntryPublic"][];
+            /** Id */
+            id: string;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "crossing" | "waypoints";
+            metrics: components["schemas"]["MissionMetrics"];
+            plan: components["schemas"]["TrajectoryPublic"] | null;
+            /** State */
+            state: string;
+            /** Vessel */
+            vessel: string;
+        };
         /** MissionRef */
         MissionRef: {
             /** Id */
             id: string;
             /** State */
             state: string;
+        };
+        /** MissionsPublic */
+        MissionsPublic: {
+            /** Count */
+            count: number;
+            /** Data */
+            data: components["schemas"]["MissionPublic"][];
         };
         /** Pose */
         Pose: {
@@ -375,6 +613,14 @@ export interface components {
              * @description m, NED
              */
             north: number;
+        };
+        /** SafeModeRequest */
+        SafeModeRequest: {
+            /**
+             * Reason
+             * @example Kayak ahead.
+             */
+            reason: string;
         };
         /** SimReset */
         SimReset: {
@@ -459,6 +705,41 @@ export interface components {
              */
             scale: number | "max";
         };
+        /** TrajectoryPointPublic */
+        TrajectoryPointPublic: {
+            /** East */
+            east: number;
+            /** Heading Deg */
+            heading_deg: number;
+            /** North */
+            north: number;
+            /** R Deg S */
+            r_deg_s: number;
+            /**
+             * T
+             * @description s
+             */
+            t: number;
+            /** U */
+            u: number;
+            /** V */
+            v: number;
+        };
+        /** TrajectoryPublic */
+        TrajectoryPublic: {
+            /** Duration S */
+            duration_s: number;
+            /** Energy Wh */
+            energy_wh: number;
+            /** Length M */
+            length_m: number;
+            /** Points */
+            points: components["schemas"]["TrajectoryPointPublic"][];
+            /** Solve Time S */
+            solve_time_s: number | null;
+            /** Status */
+            status: string;
+        };
         /** ValidationError */
         ValidationError: {
             /** Context */
@@ -489,6 +770,17 @@ export interface components {
              * @description sway, m/s
              */
             v: number;
+        };
+        /** VesselModePublic */
+        VesselModePublic: {
+            mission: components["schemas"]["MissionRef"] | null;
+            /**
+             * Mode
+             * @enum {string}
+             */
+            mode: "auto" | "safe" | "idle";
+            /** Vessel */
+            vessel: string;
         };
         /** VesselState */
         VesselState: {
@@ -615,6 +907,192 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    list_missions_api_v1_missions_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionsPublic"];
+                };
+            };
+        };
+    };
+    create_mission_api_v1_missions_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["MissionCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionPublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Poses or berth unusable */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+        };
+    };
+    get_mission_api_v1_missions__mission_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                mission_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionPublic"];
+                };
+            };
+            /** @description Unknown mission */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    abort_mission_api_v1_missions__mission_id__abort_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                mission_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionPublic"];
+                };
+            };
+            /** @description Unknown mission */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Already ended */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    start_mission_api_v1_missions__mission_id__start_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                mission_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionPublic"];
+                };
+            };
+            /** @description Unknown mission */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not startable now; the detail says why */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };
@@ -870,6 +1348,142 @@ export interface operations {
                 };
                 content: {
                     "application/json": string[];
+                };
+            };
+        };
+    };
+    manual_api_v1_vessels__vessel_id__manual_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                vessel_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ManualCommandRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VesselModePublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not in safe mode */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    rearm_api_v1_vessels__vessel_id__rearm_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                vessel_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VesselModePublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not in safe mode */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    safe_mode_api_v1_vessels__vessel_id__safe_mode_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                vessel_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SafeModeRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VesselModePublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };

@@ -1,0 +1,81 @@
+"""Missions (CONTRACT.md): create a crossing (explicit poses or `to_berth`) or a waypoint mission,
+start it, abort it, read it. Every refusal is one sentence; a refused command changes nothing."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, HTTPException, status
+
+from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
+from backend.api.schemas import MissionCreate, MissionPublic, MissionsPublic, Pose
+from backend.views import mission_public
+from missions.mission import Mission
+from missions.runner import MissionRunner, UnknownVessel
+
+router = APIRouter(prefix="/missions", tags=["missions"])
+
+NOT_FOUND = {404: {"description": "Unknown mission"}}
+
+
+def _eta(pose: Pose) -> tuple[float, float, float]:
+    return pose.north, pose.east, pose.psi
+
+
+def _mission(runner: MissionRunner, mission_id: str) -> Mission:
+    mission = runner.mission(mission_id)
+    if mission is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND,
+                            f"There is no mission '{mission_id}'; GET /api/v1/missions lists them.")
+    return mission
+
+
+@router.post("", response_model=MissionPublic, status_code=status.HTTP_201_CREATED,
+             responses={404: {"description": "Unknown vessel"}, 422: {"description": "Poses or berth unusable"}})
+def create_mission(body: MissionCreate, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
+    """A crossing (Paper H: undock, transit, dock) or a waypoint mission, in state Ready."""
+    runner = services.runner
+    try:
+        if body.kind == "waypoints":
+            mission = runner.create_waypoints(body.vessel, [_eta(p) for p in body.waypoints])
+        elif body.to_berth is not None:
+            mission = runner.create_to_berth(body.vessel, body.to_berth)
+        else:
+            poses = body.poses
+            mission = runner.create_crossing(body.vessel, _eta(poses.undock), [_eta(p) for p in poses.transit],
+                                             _eta(poses.dock))
+    except UnknownVessel as error:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, str(error))
+    except ValueError as error:
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, str(error))
+    return mission_public(mission, runner)
+
+
+@router.get("", response_model=MissionsPublic)
+def list_missions(services: ServicesDep, _role: CurrentObserver) -> MissionsPublic:
+    data = [mission_public(m, services.runner) for m in services.runner.missions()]
+    return MissionsPublic(data=data, count=len(data))
+
+
+@router.get("/{mission_id}", response_model=MissionPublic, responses=NOT_FOUND)
+def get_mission(mission_id: str, services: ServicesDep, _role: CurrentObserver) -> MissionPublic:
+    return mission_public(_mission(services.runner, mission_id), services.runner)
+
+
+@router.post("/{mission_id}/start", response_model=MissionPublic,
+             responses={**NOT_FOUND, 409: {"description": "Not startable now; the detail says why"}})
+def start_mission(mission_id: str, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
+    mission = _mission(services.runner, mission_id)
+    refusal = services.runner.start(mission_id)
+    if refusal is not None:
+        raise HTTPException(status.HTTP_409_CONFLICT, refusal.reason)
+    return mission_public(mission, services.runner)
+
+
+@router.post("/{mission_id}/abort", response_model=MissionPublic,
+             responses={**NOT_FOUND, 409: {"description": "Already ended"}})
+def abort_mission(mission_id: str, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
+    """The mission fails with 'Aborted by the operator.'; the vessel stops and holds position (idle)."""
+    mission = _mission(services.runner, mission_id)
+    refusal = services.runner.abort(mission_id)
+    if refusal is not None:
+        raise HTTPException(status.HTTP_409_CONFLICT, refusal.reason)
+    return mission_public(mission, services.runner)

@@ -1,0 +1,143 @@
+"""Missions and safe mode through the REST API (CONTRACT.md), on the embedded default at 10x real
+time with the test planners (tests/utils/planners.py) in the runner."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.utils.planners import fake_planners
+from tests.utils.waiting import wait_for
+
+V = "milliampere"
+PAPER_H = {"undock": {"north": 80.0, "east": -10.0, "heading_deg": -135.0},
+           "transit": [{"north": -155.0, "east": -430.0, "heading_deg": 0.0},
+                       {"north": -155.0, "east": -430.0, "heading_deg": 180.0},
+                       {"north": 30.0, "east": -70.0, "heading_deg": 45.0}],
+           "dock": {"north": 51.71, "east": -74.60, "heading_deg": 138.7}}
+
+
+@pytest.fixture
+def api(client, operator):
+    """The client with test planners in the runner and navigation heard."""
+    services = client.app.state.services
+    services.runner.planners = fake_planners(services.harbour)
+    wait_for(lambda: services.runner.nav(V) is not None, what="navigation at the runner")
+    return client
+
+
+def create(client, headers, **body):
+    return client.post("/api/v1/missions", json={"vessel": V, **body}, headers=headers)
+
+
+def test_create_crossing(api, operator):
+    response = create(api, operator, kind="crossing", poses=PAPER_H)
+    assert response.status_code == 201
+    mission = response.json()
+    assert mission["state"] == "Ready" and mission["active_states"] == ["Ready"] and mission["kind"] == "crossing"
+    assert mission["plan"] is None and mission["error"] is None
+    assert mission["metrics"] == {"elapsed_s": 0.0, "distance_m": 0.0, "energy_wh": 0.0, "min_clearance_m": None}
+
+
+def test_create_waypoints_and_to_berth(api, operator, observer):
+    waypoints = create(api, operator, kind="waypoints", waypoints=[PAPER_H["undock"]])
+    to_berth = create(api, operator, kind="crossing", to_berth="breakwater_quay")
+    assert waypoints.status_code == to_berth.status_code == 201
+    listed = api.get("/api/v1/missions", headers=observer).json()
+    assert listed["count"] == 2 and {m["id"] for m in listed["data"]} == {waypoints.json()["id"], to_berth.json()["id"]}
+
+
+def test_create_mission_refuses_land_and_unknown_names(api, operator):
+    on_land = {**PAPER_H, "dock": {"north": 0.0, "east": 100.0, "heading_deg": 0.0}}
+    assert create(api, operator, kind="crossing", poses=on_land).json() == {
+        "detail": "The dock pose puts the hull on land or outside the map; move it into open water."}
+    assert create(api, operator, kind="crossing", to_berth="atlantis").json() == {
+        "detail": "There is no berth 'atlantis' on map brattora; use one of brattora_quay, breakwater_quay."}
+    unknown = api.post("/api/v1/missions", json={"vessel": "titanic", "kind": "waypoints", "waypoints": [PAPER_H["undock"]]},
+                       headers=operator)
+    assert unknown.status_code == 404
+    assert unknown.json() == {"detail": "Unknown vessel 'titanic'; the runner drives milliampere."}
+    both = create(api, operator, kind="crossing", to_berth="breakwater_quay", poses=PAPER_H)
+    assert both.status_code == 422 and "exactly one of 'to_berth' or 'poses'" in both.json()["detail"]
+
+
+def test_start_crossing(api, operator, observer):
+    mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
+    started = api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
+    assert started.status_code == 200
+
+    def undocking():
+        mission = api.get(f"/api/v1/missions/{mission_id}", headers=observer).json()
+        return mission if mission["state"] == "Undock" and mission["plan"] else None
+
+    mission = wait_for(undocking, what="the mission undocking with a plan")
+    assert [e["state"] for e in mission["history"]][:2] == ["Ready", "PlanTransit1"]
+    state = wait_for(lambda: (s := api.get(f"/api/v1/vessels/{V}/state", headers=observer).json())["mode"] == "auto"
+                     and s, what="the vessel state in auto")
+    assert state["mission"] == {"id": mission_id, "state": "Undock"}
+
+
+def test_start_crossing_not_found(api, operator):
+    response = api.post("/api/v1/missions/nope/start", headers=operator)
+    assert response.status_code == 404
+    assert response.json() == {"detail": "There is no mission 'nope'; GET /api/v1/missions lists them."}
+
+
+def test_start_crossing_wrong_state(api, operator):
+    mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
+    assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
+    again = api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
+    assert again.status_code == 409
+    assert again.json()["detail"].startswith(f"Mission {mission_id} is ")
+    assert again.json()["detail"].endswith(", not Ready; only a Ready mission starts.")
+    other = create(api, operator, kind="waypoints", waypoints=[PAPER_H["undock"]]).json()["id"]
+    busy = api.post(f"/api/v1/missions/{other}/start", headers=operator)
+    assert busy.status_code == 409
+    assert busy.json() == {"detail": f"Vessel '{V}' is running mission {mission_id}; abort it first."}
+
+
+def test_abort_mission(api, operator, observer):
+    mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
+    api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
+    aborted = api.post(f"/api/v1/missions/{mission_id}/abort", headers=operator).json()
+    assert aborted["state"] == "Failed" and aborted["error"] == "Aborted by the operator."
+    again = api.post(f"/api/v1/missions/{mission_id}/abort", headers=operator)
+    assert again.status_code == 409
+    assert again.json() == {"detail": f"Mission {mission_id} is Failed; there is nothing to abort."}
+    wait_for(lambda: api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["mode"] == "idle",
+             what="the vessel idle after the abort")
+
+
+def test_safe_mode_manual_and_rearm(api, operator, observer):
+    mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
+    api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
+    safe = api.post(f"/api/v1/vessels/{V}/safe-mode", json={"reason": "Kayak ahead."}, headers=operator)
+    assert safe.status_code == 200
+    assert safe.json() == {"vessel": V, "mode": "safe", "mission": {"id": mission_id, "state": "SafeMode"}}
+    refused = api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
+    assert refused.status_code == 409 and refused.json()["detail"] == (
+        f"Vessel '{V}' is in safe mode; re-arm it before starting a mission.")
+    command = {"surge_n": 200.0, "sway_n": 0.0, "yaw_nm": 0.0}
+    assert api.post(f"/api/v1/vessels/{V}/manual", json=command, headers=operator).status_code == 200
+    rearmed = api.post(f"/api/v1/vessels/{V}/rearm", headers=operator).json()
+    assert rearmed == {"vessel": V, "mode": "idle", "mission": {"id": mission_id, "state": "Failed"}}
+    mission = api.get(f"/api/v1/missions/{mission_id}", headers=observer).json()
+    assert mission["error"] == "Aborted: the operator re-armed the vessel from safe mode."
+    assert [e["state"] for e in mission["history"]][-2:] == ["SafeMode", "Failed"]
+
+
+def test_manual_only_in_safe_mode(api, operator):
+    response = api.post(f"/api/v1/vessels/{V}/manual", json={"surge_n": 100.0, "sway_n": 0.0, "yaw_nm": 0.0},
+                        headers=operator)
+    assert response.status_code == 409
+    assert response.json() == {"detail": f"Vessel '{V}' is not in safe mode; manual commands are taken only in safe mode."}
+    rearm = api.post(f"/api/v1/vessels/{V}/rearm", headers=operator)
+    assert rearm.status_code == 409
+    assert rearm.json() == {"detail": f"Vessel '{V}' is not in safe mode; there is nothing to re-arm."}
+
+
+def test_safe_mode_needs_an_operator(api, observer):
+    response = api.post(f"/api/v1/vessels/{V}/safe-mode", json={"reason": "test"}, headers=observer)
+    assert response.status_code == 403
+    unknown = api.post("/api/v1/vessels/titanic/safe-mode", json={"reason": "test"},
+                       headers={"Authorization": "Bearer operator-token"})
+    assert unknown.status_code == 404
