@@ -3,12 +3,15 @@ start it, abort it, read it. Every refusal is one sentence; a refused command ch
 
 from __future__ import annotations
 
+from typing import Callable
+
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
 from backend.api.schemas import MissionCreate, MissionPublic, MissionsPublic, Pose
 from backend.views import mission_public
 from missions.mission import Mission
+from missions.phases import Refusal
 from missions.runner import MissionRunner, UnknownVessel
 
 router = APIRouter(prefix="/missions", tags=["missions"])
@@ -63,19 +66,19 @@ def get_mission(mission_id: str, services: ServicesDep, _role: CurrentObserver) 
 @router.post("/{mission_id}/start", response_model=MissionPublic,
              responses={**NOT_FOUND, 409: {"description": "Not startable now; the detail says why"}})
 def start_mission(mission_id: str, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
-    mission = _mission(services.runner, mission_id)
-    refusal = services.runner.start(mission_id)
-    if refusal is not None:
-        raise HTTPException(status.HTTP_409_CONFLICT, refusal.reason)
-    return mission_public(mission, services.runner)
+    return _command(services.runner, mission_id, services.runner.start)
 
 
 @router.post("/{mission_id}/abort", response_model=MissionPublic,
              responses={**NOT_FOUND, 409: {"description": "Already ended"}})
 def abort_mission(mission_id: str, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
     """The mission fails with 'Aborted by the operator.'; the vessel stops and holds position (idle)."""
-    mission = _mission(services.runner, mission_id)
-    refusal = services.runner.abort(mission_id)
+    return _command(services.runner, mission_id, services.runner.abort)
+
+
+def _command(runner: MissionRunner, mission_id: str, command: Callable[[str], Refusal | None]) -> MissionPublic:
+    mission = _mission(runner, mission_id)
+    refusal = command(mission_id)
     if refusal is not None:
         raise HTTPException(status.HTTP_409_CONFLICT, refusal.reason)
-    return mission_public(mission, services.runner)
+    return mission_public(mission, runner)
