@@ -27,6 +27,7 @@ primal and dual solution shifted by whole intervals, with a small initial barrie
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import casadi as ca
@@ -157,7 +158,7 @@ class DockingOCP:
         self._bounds = ca.Function("bounds", [parameters], [opti.lbg, opti.ubg])
         self._unpack = ca.Function("unpack", [opti.x], [X, Xc, U, S])
         self._model = planning_model()
-        self._n_parameters = parameters.numel()
+        self._lock = threading.Lock()  # one solver, shared by every session (and the API) across threads
 
     def solve(self, x0: np.ndarray, goal: np.ndarray, A: np.ndarray, b: np.ndarray,
               warm: OcpSolution | None = None, shift: int = 0) -> OcpSolution:
@@ -165,14 +166,15 @@ class DockingOCP:
         solution, whose first `shift` intervals have passed."""
         p = np.concatenate([x0, goal, np.asarray(A, float).ravel(order="F"), b])
         lbg, ubg = (np.asarray(v).ravel() for v in self._bounds(p))
-        if warm is None:
-            solver = self._cold
-            result = solver(x0=self._cold_guess(x0), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
-        else:
-            solver = self._warm
-            result = solver(x0=_shift(warm.w, self._variables, shift), lam_g0=_shift(warm.lam_g, self._constraints, shift),
-                            lam_x0=_shift(warm.lam_x, self._variables, shift), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
-        stats = solver.stats()
+        with self._lock:
+            if warm is None:
+                solver = self._cold
+                result = solver(x0=self._cold_guess(x0), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
+            else:
+                solver = self._warm
+                result = solver(x0=_shift(warm.w, self._variables, shift), lam_g0=_shift(warm.lam_g, self._constraints, shift),
+                                lam_x0=_shift(warm.lam_x, self._variables, shift), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
+            stats = solver.stats()
         return self._solution(*(np.asarray(result[key]).ravel() for key in ("x", "lam_x", "lam_g")),
                               float(result["f"]), stats)
 
@@ -231,7 +233,7 @@ def _shift(vector: np.ndarray, blocks: list[_Block], intervals: int) -> np.ndarr
 
 def _ipopt_options(warm: bool) -> dict:
     """Ipopt defaults for a cold start; a warm start begins at the shifted solution with a small barrier."""
-    ipopt = {"print_level": 0, "max_iter": config.MAX_ITERATIONS, "max_cpu_time": config.SOLVER_TIME_LIMIT_S,
+    ipopt = {"print_level": 0, "sb": "yes", "max_iter": config.MAX_ITERATIONS, "max_cpu_time": config.SOLVER_TIME_LIMIT_S,
              **config.MUMPS_OPTIONS}
     if warm:
         ipopt |= {"warm_start_init_point": "yes", "mu_init": config.WARM_MU_INIT,

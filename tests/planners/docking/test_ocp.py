@@ -1,0 +1,90 @@
+"""The docking OCP on its own: limits, the convex set, the transcription against the model, warm starts."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from planners.docking import config
+from planners.docking.mpc import shared_ocp
+from planners.docking.config import DockingWeights, Transcription
+from planners.docking.ocp import _Block, _shift, planning_model
+from vessel.footprint import footprint_ned
+
+GOAL = np.array([0.0, 0.0, math.radians(90.0)])
+START = np.array([-30.0, 10.0, 0.0, 0.0, 0.0, 0.0])
+# A wall 3.5 m east of the goal (the quay) and far rows elsewhere: the footprint must stay west of it.
+A = np.zeros((config.HALF_PLANES, 2))
+b = np.full(config.HALF_PLANES, config.INACTIVE_ROW_B_M)
+A[:4] = [[0.0, 1.0], [1.0, 0.0], [-1.0, 0.0], [0.0, -1.0]]
+b[:4] = [12.0, 100.0, 100.0, 100.0]
+
+
+@pytest.fixture(scope="module")
+def ocp():
+    return shared_ocp(DockingWeights(), Transcription())
+
+
+@pytest.fixture(scope="module")
+def cold(ocp):
+    return ocp.solve(START, GOAL, A, b)
+
+
+def test_plan_reaches_the_goal_at_rest(cold):
+    assert cold.success
+    end = cold.x[-1]
+    assert math.hypot(*(end[:2] - GOAL[:2])) < 0.05
+    assert abs(math.remainder(end[2] - GOAL[2], 2 * math.pi)) < math.radians(0.5)
+    assert np.abs(end[3:]).max() < 1e-3
+    assert cold.t[-1] == pytest.approx(120.0)
+    assert len(cold.t) == 4 * 60 + 1
+
+
+def test_plan_keeps_the_speed_and_thrust_limits(cold):
+    limits = np.array([1.0, 1.0, math.radians(5.0)])
+    assert np.all(np.abs(cold.x[::4, 3:]) <= limits * (1 + 1e-6))  # at the nodes, where they are imposed
+    assert np.all(np.abs(cold.x[:, 3:]) <= limits * (1 + 1e-3))    # and nearly so in between
+    thrust = np.hypot(cold.forces[:, [0, 2]], cold.forces[:, [1, 3]])
+    assert thrust.max() <= config.PLANNING_FORCE_MAX_N * (1 + 1e-6)
+    assert thrust.max() > 0.9 * config.PLANNING_FORCE_MAX_N  # the plan does use what it has
+    assert cold.max_slack < 1e-6
+
+
+def test_footprint_corners_stay_inside_the_set_at_every_node(cold):
+    nodes = cold.x[::4]
+    corners = np.concatenate([footprint_ned(*pose[:3]) for pose in nodes])
+    assert np.all(corners @ A[:4].T <= b[:4] + 1e-6)
+
+
+def test_collocation_agrees_with_integrating_the_planning_model(cold):
+    """RK4 at 0.05 s of the planning model under the planned, piecewise-constant forces."""
+    f, step, x = planning_model(), 0.05, cold.x[0].copy()
+    for k in range(round(40.0 / step)):
+        forces = cold.forces[min(4 * int(k * step / 2.0), len(cold.forces) - 1)]
+        k1 = np.asarray(f(x, forces)).ravel()
+        k2 = np.asarray(f(x + step / 2 * k1, forces)).ravel()
+        k3 = np.asarray(f(x + step / 2 * k2, forces)).ravel()
+        k4 = np.asarray(f(x + step * k3, forces)).ravel()
+        x = x + step / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    planned = cold.x[np.argmin(np.abs(cold.t - 40.0))]
+    assert np.abs(x[:2] - planned[:2]).max() < 0.05
+    assert np.abs(x[3:] - planned[3:]).max() < 0.01
+
+
+def test_warm_start_from_the_shifted_solution_converges_in_a_few_iterations(ocp, cold):
+    x_10s = cold.x[20]  # 5 intervals of 2 s in
+    warm = ocp.solve(x_10s, GOAL, A, b, warm=cold, shift=5)
+    again = ocp.solve(x_10s, GOAL, A, b)
+    assert warm.success and warm.iterations <= 10 < again.iterations
+    assert warm.cost == pytest.approx(again.cost, rel=1e-3)
+    np.testing.assert_allclose(warm.x[:, :2], again.x[:, :2], atol=0.05)
+
+
+def test_shift_moves_each_time_block_and_holds_its_last_column():
+    # a 2 x 3 block one column per interval, then a 2 x 1 block not in time, column-major
+    blocks = [_Block(0, 2, 3, 1), _Block(6, 2, 1, 0)]
+    vector = np.array([1, 10, 2, 20, 3, 30, 7, 70], float)
+    np.testing.assert_array_equal(_shift(vector, blocks, 1), [2, 20, 3, 30, 3, 30, 7, 70])
+    np.testing.assert_array_equal(_shift(vector, blocks, 0), vector)
