@@ -268,3 +268,27 @@ class PlanStages(Schema):
 
 class TransitPlanPublic(TrajectoryPublic):
     stages: PlanStages
+
+
+# ---- plans (CONTRACT.md `POST /plans/docking`)
+
+class DockingPlanCreate(Schema):
+    map: str = Field(examples=["brattora"])
+    start: Pose = Field(description="where the vessel lies, at rest")
+    goal: Pose = Field(description="the docking (or undock) pose")
+    obstacle_points: list[tuple[float, float]] = Field(
+        default_factory=list, max_length=10000,
+        description="[north, east] m: obstacles the map lacks, such as lidar hits on moored boats")
+
+
+class ConvexSetPublic(Schema):
+    """{p : A p <= b}, p = [north, east] m: the convex set the plan keeps its footprint in (Paper G §IV-A)."""
+
+    A: list[tuple[float, float]] = Field(description="unit outward normals [north, east]")
+    b: list[float] = Field(description="m: b - A p is the distance from p to each boundary line")
+    contacts: list[tuple[float, float]] = Field(description="[north, east] m: the obstacle point each line touches")
+
+
+class DockingPlanPublic(TrajectoryPublic):
+    convex_set: ConvexSetPublic | None
+    message: str = Field(description="what stopped the plan short of the goal or failed it; empty when all is well")
