@@ -15,6 +15,7 @@ Bounds (Paper F Table 2): u in [0, 2.5] m/s, |v| <= 1.5 m/s, |r| <= 5 deg/s, X i
 from __future__ import annotations
 
 import math
+import threading
 import time
 from dataclasses import dataclass
 from functools import cache
@@ -113,6 +114,7 @@ class TransitOCP:
         opti.subject_to(opti.bounded(self.tf_min, tf, self.tf_max))
 
         self.deadline = _Deadline(opti.nx, opti.ng, opti.np)
+        self.lock = threading.Lock()  # one Opti, one solve at a time: missions plan on worker threads
         ipopt = {"print_level": 0, "sb": "yes", "tol": IPOPT_TOL, "max_iter": IPOPT_MAX_ITER}
         if mu_init is not None:
             ipopt["mu_init"] = mu_init
@@ -121,6 +123,10 @@ class TransitOCP:
                               "iteration_callback_step": 1, "detect_simple_bounds": True}, ipopt)
 
     def solve(self, p: OCPInput, deadline: float = math.inf) -> OCPOutput:
+        with self.lock:
+            return self._solve(p, deadline)
+
+    def _solve(self, p: OCPInput, deadline: float) -> OCPOutput:
         opti = self.opti
         A_n, A_e, b = p.half_planes
         for parameter, value in ((self.x0, p.x0), (self.xf, p.xf), (self.wind, p.wind_ne), (self.A_n, A_n),

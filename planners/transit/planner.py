@@ -86,7 +86,7 @@ def plan_transit(problem: TransitProblem, *, deadline_s: float = math.inf,
     if pipeline is Pipeline.COLD:
         X_guess, U_guess = straight_line(start, goal, N, tf_guess)
     method = Collocation(COLLOCATION_DEGREE) if pipeline is not Pipeline.PAPER_C else MultipleShooting(PAPER_C_RK4_STEPS)
-    ocp = transit_ocp(N, method, MU_INIT_WARM if pipeline is Pipeline.PAPER_F else None)
+    ocp = transit_ocp(N, method, None if pipeline is Pipeline.COLD else MU_INIT_WARM)
     psi_goal = X_guess[2, -1] + wrap_angle(goal[2] - X_guess[2, -1])
     progress(f"stage 2, {type(method).__name__} OCP")
     out = ocp.solve(OCPInput(

@@ -1,0 +1,36 @@
+"""Start and goal poses that cannot be planned: one status and one sentence each, before any search."""
+
+from __future__ import annotations
+
+import pytest
+
+from planners.transit import check_poses
+from planners.types import PlanStatus
+from tests.planners.transit.conftest import TRANSIT_1, UNDOCK, problem
+
+BERTH = (24.0, 31.0, -80.0)  # Paper H's start, alongside the quay
+
+
+@pytest.mark.parametrize("leg, status, sentence", [
+    (((-400.0, 0.0, 0.0), TRANSIT_1), PlanStatus.INVALID_START,
+     "The start (-400.0, 0.0) is outside the map 'brattora'; give a pose inside its boundary."),
+    (((-100.0, 100.0, 0.0), TRANSIT_1), PlanStatus.INVALID_START,
+     "The start (-100.0, 100.0) is on land in the map 'brattora'; give a pose in water."),
+    ((BERTH, TRANSIT_1), PlanStatus.INVALID_START,
+     "The start (24.0, 31.0) is 1.9 m from land or the map's edge, closer than the 10 m clearance; move it farther out."),
+    ((UNDOCK, (-100.0, 100.0, 0.0)), PlanStatus.INVALID_GOAL,
+     "The goal (-100.0, 100.0) is on land in the map 'brattora'; give a pose in water."),
+    ((UNDOCK, (-315.0, -430.0, 0.0)), PlanStatus.INVALID_GOAL,
+     "The goal (-315.0, -430.0) is 5.0 m from land or the map's edge, closer than the 10 m clearance; move it farther out."),
+])
+def test_invalid_pose_is_refused_with_a_sentence(leg, status, sentence):
+    assert check_poses(problem(leg)) == (status, sentence)
+
+
+def test_paper_h_poses_are_valid():
+    assert check_poses(problem((UNDOCK, TRANSIT_1))) is None
+
+
+def test_clearance_is_per_problem():
+    status, sentence = check_poses(problem((UNDOCK, TRANSIT_1), clearance_m=50.0))
+    assert status is PlanStatus.INVALID_START and "closer than the 50 m clearance" in sentence

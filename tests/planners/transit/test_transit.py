@@ -1,0 +1,99 @@
+"""Paper F's planner on the Paper H legs: clear of land, within bounds, at rest at the given poses;
+the crosswind case; and the DP controller tracking a plan in the simulator."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from maps import load_map
+from planners.transit import plan_transit
+from planners.transit.clearance import distance_to_obstacles
+from planners.transit.config import BOUNDS, CLEARANCE_M
+from planners.types import PlanStatus
+from tests.planners.transit.conftest import CROSSWIND_NE, PAPER_H_LEGS, REORIENT, TRANSIT_2, pose, problem
+from tests.utils.tracking import track
+from vessel.angles import wrap_angle
+
+LEGS = list(PAPER_H_LEGS)
+SAMPLE_S = 0.5
+BOUND_TOLERANCE = 1e-3  # the solver's constraint tolerance, relative to a bound
+
+
+@pytest.mark.parametrize("leg", LEGS)
+def test_paper_h_leg_keeps_clear_of_land(paper_h_plans, leg):
+    result = paper_h_plans[leg]
+    assert result.status is PlanStatus.EXACT and result
+    trajectory = result.trajectory
+    brattora = load_map("brattora")
+    samples = np.arange(0.0, trajectory.duration_s, SAMPLE_S)
+    clearance = [distance_to_obstacles(brattora, trajectory.sample(t).eta[:2]) for t in samples]
+    assert min(clearance) >= CLEARANCE_M - 0.5
+    assert 450.0 < trajectory.length_m < 600.0  # each leg is about 520 m of sailing (Paper H)
+
+
+@pytest.mark.parametrize("leg", LEGS)
+def test_paper_h_leg_respects_the_bounds(paper_h_plans, leg):
+    trajectory, b = paper_h_plans[leg].trajectory, BOUNDS
+    u, v, r = trajectory.nu.T
+    X, Y, N = trajectory.tau.T
+    tol = 1 + BOUND_TOLERANCE
+    assert u.min() >= -BOUND_TOLERANCE and u.max() <= b.u_max * tol
+    assert np.abs(v).max() <= b.v_max * tol and np.abs(r).max() <= b.r_max * tol
+    assert X.min() >= b.X_min * tol and X.max() <= b.X_max * tol
+    assert np.abs(Y).max() <= b.Y_max * tol and np.abs(N).max() <= b.N_max * tol
+
+
+@pytest.mark.parametrize("leg", LEGS)
+def test_paper_h_leg_starts_and_ends_at_rest_at_the_poses(paper_h_plans, leg):
+    trajectory = paper_h_plans[leg].trajectory
+    for index, given in ((0, PAPER_H_LEGS[leg][0]), (-1, PAPER_H_LEGS[leg][1])):
+        eta, nu = trajectory.eta[index], trajectory.nu[index]
+        assert eta[:2] == pytest.approx(pose(given)[:2], abs=1e-3)
+        assert abs(wrap_angle(eta[2] - pose(given)[2])) < 1e-3
+        assert np.abs(nu).max() < 1e-3
+
+
+def test_paper_h_legs_report_energy_and_stage_times(paper_h_plans):
+    for result in paper_h_plans.values():
+        # Steady cruise at 1.5 m/s costs ~500 W, so ~520 m costs ~50 Wh (Paper F: 52 Wh); slower is cheaper.
+        assert 20.0 < result.energy_wh < 60.0
+        assert result.energy_wh == pytest.approx(result.trajectory.energy_wh)
+        assert set(result.solve_times) == {"search", "ocp"} and all(s > 0 for s in result.solve_times.values())
+
+
+def test_wind_aware_plan_uses_less_energy_in_the_crosswind(crosswind_plans):
+    """Paper F §V-B: 164 Wh with the wind known against 170 Wh without, both tracked in the wind."""
+    assert all(crosswind_plans.values())
+    aware = track(crosswind_plans["aware"].trajectory, CROSSWIND_NE).energy_wh
+    ignorant = track(crosswind_plans["ignorant"].trajectory, CROSSWIND_NE).energy_wh
+    assert aware < ignorant
+
+
+def test_dp_tracks_a_planned_leg_within_2_m(paper_h_plans):
+    """Paper F §VI: within 1.5 m at sea, apart from the start and the stop, where the plan's accelerations
+    cannot be followed (unmodelled thruster dynamics, Paper F §V-C)."""
+    trajectory = paper_h_plans["transit_1"].trajectory
+    run = track(trajectory)
+    cruising = (run.t > 30.0) & (run.t < trajectory.duration_s - 30.0)
+    assert run.position_error[cruising].max() < 2.0
+    assert run.position_error.max() < 5.0
+
+
+def test_time_budget_is_honoured(paper_h_plans):
+    started = time.monotonic()
+    result = plan_transit(problem((REORIENT, TRANSIT_2)), deadline_s=2.0)
+    assert result.status is PlanStatus.TIMEOUT and not result
+    assert time.monotonic() - started < 3.0
+
+
+def test_unreachable_goal_is_infeasible_at_once():
+    """With r_c = 15 m the inner harbour's mouth closes: (36, -66) is 20 m from land, but walled in."""
+    started = time.monotonic()
+    result = plan_transit(problem(((-155.0, -430.0, 0.0), (36.0, -66.0, 0.0)), clearance_m=15.0))
+    assert result.status is PlanStatus.INFEASIBLE and result.trajectory is None
+    assert result.message == "No route keeps 15 m from land between the start and the goal."
+    assert time.monotonic() - started < 2.0
