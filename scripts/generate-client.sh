@@ -13,4 +13,5 @@ trap 'rm -f "$spec"' EXIT
 from backend.api.main import create_app
 from backend.core.config import Settings
 print(json.dumps(create_app(Settings()).openapi(), indent=1, sort_keys=True))' > "$spec"
-frontend/node_modules/.bin/openapi-typescript "$spec" -o "$out"
+# Fields with a default stay optional: a request may leave them out and get the server's default.
+frontend/node_modules/.bin/openapi-typescript "$spec" --default-non-nullable false -o "$out"

@@ -15,9 +15,13 @@ export const TRACK_STEP_M = 0.5;
 export const COURSE_VECTOR_S = 60;
 /** Choice: the velocity plots show the last 2 minutes. */
 export const PLOT_WINDOW_S = 120;
-/** Choice: manual commands are re-sent at 5 Hz, each acting for 0.5 s of vessel time (dead-man). */
+/**
+ * Choice: manual commands are re-sent at 5 Hz, each acting for 0.5 s of wall time (dead-man), so
+ * one lost command does not stutter the thrust. The API counts hold_s in vessel time, so the
+ * console scales it by the simulator's time scale.
+ */
 export const MANUAL_PERIOD_MS = 200;
-export const MANUAL_HOLD_S = 0.5;
+export const MANUAL_HOLD_WALL_S = 0.5;
 /** Choice: safe mode is entered by holding its button this long. */
 export const SAFE_MODE_HOLD_MS = 1200;
 /** Choice: the mission panel refreshes its metrics from the REST API at this period. */

@@ -10,6 +10,11 @@ export function formatBearing(rad: number): string {
   return `${String(deg).padStart(3, "0")}°`;
 }
 
+/** A direction already in degrees (the API's `_deg` fields), whole degrees in [0, 360). */
+export function formatDegrees(deg: number): string {
+  return `${Math.round(((deg % 360) + 360) % 360) % 360}°`;
+}
+
 export function formatDistance(m: number | null | undefined): string {
   if (m == null || !Number.isFinite(m)) return DASH;
   return Math.abs(m) >= 1000 ? `${(m / 1000).toFixed(2)} km` : `${m.toFixed(1)} m`;

@@ -123,3 +123,32 @@ export function courseVectorEnd(from: Ned, speed: number, course: number, horizo
   const d = speed * horizonS;
   return { north: from.north + d * Math.cos(course), east: from.east + d * Math.sin(course) };
 }
+
+/**
+ * The polygon { p : A p <= b } (rows of A are outward normals [north, east]), clipped from a square
+ * of half-width `extent` around `centre`: the docking convex set is given by its half-planes, the
+ * map draws vertices. Sutherland-Hodgman, one half-plane at a time; empty when infeasible.
+ */
+export function halfPlanePolygon(A: readonly (readonly [number, number])[], b: readonly number[], centre: Ned, extent: number): Ned[] {
+  let polygon: Ned[] = [
+    { north: centre.north - extent, east: centre.east - extent },
+    { north: centre.north - extent, east: centre.east + extent },
+    { north: centre.north + extent, east: centre.east + extent },
+    { north: centre.north + extent, east: centre.east - extent },
+  ];
+  A.forEach(([an, ae], i) => {
+    const slack = (p: Ned) => b[i] - (an * p.north + ae * p.east); // >= 0 inside
+    const clipped: Ned[] = [];
+    polygon.forEach((p, j) => {
+      const q = polygon[(j + 1) % polygon.length];
+      const sp = slack(p), sq = slack(q);
+      if (sp >= 0) clipped.push(p);
+      if (sp >= 0 !== sq >= 0) {
+        const f = sp / (sp - sq);
+        clipped.push({ north: p.north + f * (q.north - p.north), east: p.east + f * (q.east - p.east) });
+      }
+    });
+    polygon = clipped;
+  });
+  return polygon;
+}

@@ -3,7 +3,7 @@
  * which scale to the body-frame forces of POST /vessels/{id}/manual (CONTRACT.md).
  */
 
-import { MANUAL_HOLD_S, MANUAL_MAX } from "./config";
+import { MANUAL_HOLD_WALL_S, MANUAL_MAX } from "./config";
 
 export interface Axes {
   surge: number;
@@ -42,12 +42,20 @@ export function isIdle(axes: Axes): boolean {
   return axes.surge === 0 && axes.sway === 0 && axes.yaw === 0;
 }
 
-export function manualCommand(axes: Axes): ManualCommand {
+/**
+ * How long, in vessel time, a command should act: the wall-time hold at the simulator's time scale.
+ * At "max" the clock has no wall-time rate; the wall-time figure is used as it is.
+ */
+export function holdS(timeScale: number | "max"): number {
+  return timeScale === "max" ? MANUAL_HOLD_WALL_S : MANUAL_HOLD_WALL_S * timeScale;
+}
+
+export function manualCommand(axes: Axes, hold_s: number): ManualCommand {
   const clamp = (x: number) => Math.max(-1, Math.min(1, x));
   return {
     surge_n: clamp(axes.surge) * MANUAL_MAX.surge_n,
     sway_n: clamp(axes.sway) * MANUAL_MAX.sway_n,
     yaw_nm: clamp(axes.yaw) * MANUAL_MAX.yaw_nm,
-    hold_s: MANUAL_HOLD_S,
+    hold_s,
   };
 }

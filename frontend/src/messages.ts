@@ -1,9 +1,9 @@
 /**
  * Messages of the telemetry WebSocket (CONTRACT.md "WebSocket"): JSON `{"type", "t", ...}`.
- * `state` is the REST VesselState, typed from the generated schema. CONTRACT.md names the other
- * types without their fields; the shapes below are the console's reading of them, SI and NED as the
- * contract's units say, and each one is declared only here. Unknown types are ignored, so the
- * backend can add types before the console knows them.
+ * Bodies are the REST schemas where one exists (state, mission, plan, traffic, convex set), typed
+ * from the generated schema. CONTRACT.md names `lidar` and `traffic` without their fields; their
+ * envelopes below are the console's reading, SI and NED as the contract's units say, declared only
+ * here. Unknown types are ignored, so the backend can add types before the console knows them.
  */
 
 import type { Schemas, VesselState } from "./api/client";
@@ -11,46 +11,12 @@ import type { Schemas, VesselState } from "./api/client";
 /** [north, east] in metres. */
 export type NedPair = [number, number];
 
-export interface TrajectoryPoint {
-  t: number;
-  north: number;
-  east: number;
-  heading_deg: number;
-}
-
-export interface Trajectory {
-  points: TrajectoryPoint[];
-  duration_s: number;
-  energy_wh: number;
-  length_m: number;
-}
-
-export interface TrafficVessel {
-  id: string;
-  pose: { north: number; east: number; heading_deg: number };
-  speed: number;
-  course_deg: number;
-  length_m: number;
-}
-
-export interface MissionMetrics {
-  elapsed_s: number;
-  distance_m: number;
-  energy_wh: number;
-  min_clearance_m?: number | null;
-}
-
-/** GET /missions/{id} (CONTRACT.md). */
-export interface Mission {
-  id: string;
-  kind: string;
-  state: string;
-  active_states: string[];
-  history: { state: string; entered_t: number; left_t: number | null }[];
-  plan: Trajectory | null;
-  metrics: MissionMetrics;
-  error: string | null;
-}
+export type Trajectory = Schemas["TrajectoryPublic"];
+export type Mission = Schemas["MissionPublic"];
+/** A target vessel, as GET /sim/traffic gives it. */
+export type TrafficVessel = Schemas["TargetPublic"];
+/** The docking planner's convex permissible set, as POST /plans/docking gives it: A p <= b. */
+export type ConvexSet = Schemas["ConvexSetPublic"];
 
 export interface EventMessage {
   t: number;
@@ -65,7 +31,7 @@ export interface MessageBodies {
   mission: Mission;
   lidar: { t: number; points: NedPair[] };
   traffic: { t: number; vessels: TrafficVessel[] };
-  convex_set: { t: number; vertices: NedPair[] };
+  convex_set: ConvexSet & { t: number };
   event: EventMessage;
 }
 

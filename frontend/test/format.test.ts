@@ -2,6 +2,7 @@ import { describe, expect, it } from "vitest";
 import { degToRad } from "../src/geometry";
 import {
   formatBearing,
+  formatDegrees,
   formatDistance,
   formatDuration,
   formatEnergy,
@@ -17,6 +18,14 @@ describe("formatBearing", () => {
     expect(formatBearing(degToRad(-90))).toBe("270°");
     expect(formatBearing(Math.PI)).toBe("180°");
     expect(formatBearing(degToRad(359.7))).toBe("000°");
+  });
+});
+
+describe("formatDegrees", () => {
+  it("reads an API direction as whole degrees in [0, 360)", () => {
+    expect(formatDegrees(-80)).toBe("280°");
+    expect(formatDegrees(359.6)).toBe("0°");
+    expect(formatDegrees(138.7)).toBe("139°");
   });
 });
 

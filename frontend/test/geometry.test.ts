@@ -4,6 +4,7 @@ import {
   bearing,
   courseVectorEnd,
   degToRad,
+  halfPlanePolygon,
   hullOutline,
   legs,
   routePoses,
@@ -93,5 +94,23 @@ describe("courseVectorEnd", () => {
     const end = courseVectorEnd({ north: 0, east: 0 }, 2, degToRad(135), 60);
     close(end.north, -120 / Math.SQRT2, 1e-9);
     close(end.east, 120 / Math.SQRT2, 1e-9);
+  });
+});
+
+describe("halfPlanePolygon", () => {
+  it("is the rectangle four half-planes bound", () => {
+    // 0 <= north <= 10, -2 <= east <= 3
+    const polygon = halfPlanePolygon([[1, 0], [-1, 0], [0, 1], [0, -1]], [10, 0, 3, 2], { north: 0, east: 0 }, 100);
+    const norths = polygon.map((p) => p.north).sort((a, b) => a - b);
+    const easts = polygon.map((p) => p.east).sort((a, b) => a - b);
+    expect(polygon).toHaveLength(4);
+    [norths[0], norths[3], easts[0], easts[3]].forEach((x, i) => close(x, [0, 10, -2, 3][i], 1e-9));
+  });
+
+  it("cuts a corner with a diagonal half-plane, and is empty when infeasible", () => {
+    const s = Math.SQRT1_2;
+    const triangle = halfPlanePolygon([[-1, 0], [0, -1], [s, s]], [0, 0, 10 * s], { north: 0, east: 0 }, 50);
+    expect(triangle).toHaveLength(3); // north >= 0, east >= 0, north + east <= 10
+    expect(halfPlanePolygon([[1, 0], [-1, 0]], [-1, -1], { north: 0, east: 0 }, 50)).toEqual([]);
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { axesFromKeys, axesFromStick, isIdle, manualCommand } from "../src/manual";
+import { axesFromKeys, axesFromStick, holdS, isIdle, manualCommand } from "../src/manual";
 
 describe("axesFromKeys", () => {
   it("maps held keys to surge, sway and yaw, opposite keys cancelling", () => {
@@ -20,7 +20,15 @@ describe("axesFromStick", () => {
 });
 
 describe("manualCommand", () => {
-  it("scales axes to Paper F's force limits and holds for half a second", () => {
-    expect(manualCommand({ surge: 0.5, sway: -1, yaw: 2 })).toEqual({ surge_n: 500, sway_n: -1000, yaw_nm: 1800, hold_s: 0.5 });
+  it("scales axes to Paper F's force limits, clamping beyond them", () => {
+    expect(manualCommand({ surge: 0.5, sway: -1, yaw: 2 }, 0.5)).toEqual({ surge_n: 500, sway_n: -1000, yaw_nm: 1800, hold_s: 0.5 });
+  });
+});
+
+describe("holdS", () => {
+  it("holds half a second of wall time, counted in vessel time", () => {
+    expect(holdS(1)).toBe(0.5);
+    expect(holdS(10)).toBe(5);
+    expect(holdS("max")).toBe(0.5);
   });
 });

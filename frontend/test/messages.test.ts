@@ -1,6 +1,7 @@
 import { describe, expect, it, vi } from "vitest";
 import { dispatch } from "../src/messages";
 import { retryDelayS } from "../src/telemetry";
+import { linkText } from "../src/panels/status";
 
 describe("dispatch", () => {
   it("hands a message to the handler of its type", () => {
@@ -26,5 +27,13 @@ describe("dispatch", () => {
 describe("retryDelayS", () => {
   it("doubles from half a second up to eight seconds", () => {
     expect([0, 1, 2, 3, 4, 5, 9].map(retryDelayS)).toEqual([0.5, 1, 2, 4, 8, 8, 8]);
+  });
+});
+
+describe("linkText", () => {
+  it("says what the link is doing in a few words", () => {
+    expect(linkText({ kind: "live" })).toBe("live");
+    expect(linkText({ kind: "stale", silentS: 3.4 })).toBe("no data for 3 s");
+    expect(linkText({ kind: "retrying", inS: 2, reason: "connection lost" })).toBe("reconnecting in 2 s (connection lost)");
   });
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { familyOf, stateDiagram } from "../src/missionStates";
+import { remainingS } from "../src/panels/mission";
 
 const history = (...states: string[]) => states.map((state, i) => ({ state, entered_t: i, left_t: i + 1 }));
 
@@ -40,5 +41,18 @@ describe("stateDiagram", () => {
     const diagram = stateDiagram({ kind: "waypoints", active_states: ["Waypoint3"], history: history("Ready", "Waypoint1", "Waypoint2") });
     expect(diagram.phases.map((b) => b.family)).toEqual(["Ready", "Waypoint", "Finished"]);
     expect(diagram.phases.find((b) => b.family === "Waypoint")).toEqual({ family: "Waypoint", label: "Waypoint3", status: "active" });
+  });
+});
+
+describe("remainingS", () => {
+  const plan = (...ts: number[]) => ({
+    points: ts.map((t) => ({ t, north: 0, east: 0, heading_deg: 0, u: 0, v: 0, r_deg_s: 0 })),
+    duration_s: ts[ts.length - 1] - ts[0], energy_wh: 1, length_m: 1, solve_time_s: null, status: "exact",
+  });
+
+  it("is the time from now to the plan's last sample, never negative", () => {
+    expect(remainingS({ plan: plan(100, 130, 160) }, 120)).toBe(40);
+    expect(remainingS({ plan: plan(100, 160) }, 200)).toBe(0);
+    expect(remainingS({ plan: null }, 120)).toBeNull();
   });
 });

@@ -139,6 +139,46 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/plans/docking": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Plan Docking
+         * @description A docking (or undocking) trajectory from start, at rest, towards goal inside the convex set about the start.
+         */
+        post: operations["plan_docking_api_v1_plans_docking_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/plans/transit": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Plan Transit Leg
+         * @description An energy-optimal trajectory from start to goal, at rest at both, keeping clearance_m from land.
+         */
+        post: operations["plan_transit_leg_api_v1_plans_transit_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/sim": {
         parameters: {
             query?: never;
@@ -398,6 +438,33 @@ export interface components {
             /** Time Scale */
             time_scale: number | "max";
         };
+        /**
+         * ConvexSetPublic
+         * @description {p : A p <= b}, p = [north, east] m: the convex set the plan keeps its footprint in (Paper G §IV-A).
+         */
+        ConvexSetPublic: {
+            /**
+             * A
+             * @description unit outward normals [north, east]
+             */
+            A: [
+                number,
+                number
+            ][];
+            /**
+             * B
+             * @description m: b - A p is the distance from p to each boundary line
+             */
+            b: number[];
+            /**
+             * Contacts
+             * @description [north, east] m: the obstacle point each line touches
+             */
+            contacts: [
+                number,
+                number
+            ][];
+        };
         /** CrossingPoses */
         CrossingPoses: {
             dock: components["schemas"]["Pose"];
@@ -407,6 +474,47 @@ export interface components {
              */
             transit?: components["schemas"]["Pose"][];
             undock: components["schemas"]["Pose"];
+        };
+        /** DockingPlanCreate */
+        DockingPlanCreate: {
+            /** @description the docking (or undock) pose */
+            goal: components["schemas"]["Pose"];
+            /**
+             * Map
+             * @example brattora
+             */
+            map: string;
+            /**
+             * Obstacle Points
+             * @description [north, east] m: obstacles the map lacks, such as lidar hits on moored boats
+             */
+            obstacle_points?: [
+                number,
+                number
+            ][];
+            /** @description where the vessel lies, at rest */
+            start: components["schemas"]["Pose"];
+        };
+        /** DockingPlanPublic */
+        DockingPlanPublic: {
+            convex_set: components["schemas"]["ConvexSetPublic"] | null;
+            /** Duration S */
+            duration_s: number;
+            /** Energy Wh */
+            energy_wh: number;
+            /** Length M */
+            length_m: number;
+            /**
+             * Message
+             * @description what stopped the plan short of the goal or failed it; empty when all is well
+             */
+            message: string;
+            /** Points */
+            points: components["schemas"]["TrajectoryPointPublic"][];
+            /** Solve Time S */
+            solve_time_s: number | null;
+            /** Status */
+            status: string;
         };
         /** EventPublic */
         EventPublic: {
@@ -466,7 +574,7 @@ export interface components {
              * @description s of vessel time it acts for (dead man)
              * @default 1
              */
-            hold_s: number;
+            hold_s?: number;
             /** Surge N */
             surge_n: number;
             /** Sway N */
@@ -548,6 +656,19 @@ export interface components {
             count: number;
             /** Data */
             data: components["schemas"]["MissionPublic"][];
+        };
+        /** PlanStages */
+        PlanStages: {
+            /**
+             * Ocp S
+             * @description stage 2, the optimisation, wall s
+             */
+            ocp_s: number;
+            /**
+             * Search S
+             * @description stage 1, the warm-start search, wall s
+             */
+            search_s: number;
         };
         /** Pose */
         Pose: {
@@ -655,7 +776,7 @@ export interface components {
              * Length M
              * @default 10
              */
-            length_m: number;
+            length_m?: number;
             /** @description where it starts; heading_deg is ignored when course_deg is given */
             pose: components["schemas"]["Pose"];
             /**
@@ -669,7 +790,7 @@ export interface components {
              * @description a route to follow instead of a course
              * @default []
              */
-            waypoints: components["schemas"]["Position"][];
+            waypoints?: components["schemas"]["Position"][];
         };
         /** TargetPublic */
         TargetPublic: {
@@ -737,6 +858,46 @@ export interface components {
             points: components["schemas"]["TrajectoryPointPublic"][];
             /** Solve Time S */
             solve_time_s: number | null;
+            /** Status */
+            status: string;
+        };
+        /** TransitPlanCreate */
+        TransitPlanCreate: {
+            /**
+             * Clearance M
+             * @description r_c: the control origin keeps this far from land (Paper F: 10 m)
+             * @default 10
+             */
+            clearance_m?: number;
+            goal: components["schemas"]["Pose"];
+            /**
+             * Map
+             * @example brattora
+             */
+            map: string;
+            start: components["schemas"]["Pose"];
+            /**
+             * Time Budget S
+             * @description wall-clock budget; a plan not done by then has status 'timeout'
+             * @default 60
+             */
+            time_budget_s?: number;
+            /** @description the wind to plan for (its gusts are ignored); none: calm */
+            wind?: components["schemas"]["WindPublic"] | null;
+        };
+        /** TransitPlanPublic */
+        TransitPlanPublic: {
+            /** Duration S */
+            duration_s: number;
+            /** Energy Wh */
+            energy_wh: number;
+            /** Length M */
+            length_m: number;
+            /** Points */
+            points: components["schemas"]["TrajectoryPointPublic"][];
+            /** Solve Time S */
+            solve_time_s: number | null;
+            stages: components["schemas"]["PlanStages"];
             /** Status */
             status: string;
         };
@@ -811,7 +972,7 @@ export interface components {
              * @description gust standard deviation, m/s
              * @default 0
              */
-            gust_std: number;
+            gust_std?: number;
             /**
              * Speed
              * @description mean speed, m/s
@@ -1094,6 +1255,68 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["HTTPValidationError"];
                 };
+            };
+        };
+    };
+    plan_docking_api_v1_plans_docking_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DockingPlanCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DockingPlanPublic"];
+                };
+            };
+            /** @description Unknown map, or a start or goal on land or outside the map */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+        };
+    };
+    plan_transit_leg_api_v1_plans_transit_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["TransitPlanCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TransitPlanPublic"];
+                };
+            };
+            /** @description Unknown map, or a start or goal outside the map, on land or too near it */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
         };
     };

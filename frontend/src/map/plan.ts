@@ -1,9 +1,12 @@
 /** What the planners said: the trajectory being followed, a previewed one, the docking convex set. */
 
 import L from "leaflet";
-import type { Ned } from "../geometry";
-import type { NedPair } from "../messages";
+import { type Ned, halfPlanePolygon } from "../geometry";
+import type { ConvexSet } from "../messages";
 import type { MapView } from "./view";
+
+/** Choice: how far out a side the contacts leave open is drawn, m. */
+const CONVEX_SET_EXTENT_M = 50;
 
 export class PlanLayer {
   private readonly active: L.Polyline;
@@ -25,7 +28,9 @@ export class PlanLayer {
     this.preview.setLatLngs(points.map((p) => this.view.toLatLng(p)));
   }
 
-  showConvexSet(vertices: readonly NedPair[]): void {
-    this.convexSet.setLatLngs(vertices.map(([north, east]) => this.view.toLatLng({ north, east })));
+  /** The set, around the vessel (which it holds), out to 50 m where no half-plane closes it. */
+  showConvexSet(set: ConvexSet, vessel: Ned): void {
+    const polygon = halfPlanePolygon(set.A, set.b, vessel, CONVEX_SET_EXTENT_M);
+    this.convexSet.setLatLngs(polygon.map((p) => this.view.toLatLng(p)));
   }
 }

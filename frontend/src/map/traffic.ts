@@ -7,9 +7,6 @@ import { COURSE_VECTOR_S } from "../config";
 import type { TrafficVessel } from "../messages";
 import type { MapView } from "./view";
 
-/** Choice: a target's beam, unknown to us, drawn as a third of its length. */
-const BEAM_PER_LENGTH = 1 / 3;
-
 export class TrafficLayer {
   private readonly group: L.LayerGroup;
 
@@ -21,7 +18,7 @@ export class TrafficLayer {
     this.group.clearLayers();
     for (const target of vessels) {
       const pose = { ...target.pose, psi: degToRad(target.pose.heading_deg) };
-      const outline = hullOutline(pose, target.length_m, target.length_m * BEAM_PER_LENGTH, 0);
+      const outline = hullOutline(pose, target.length_m, target.beam_m, 0);
       const end = courseVectorEnd(pose, target.speed, degToRad(target.course_deg), COURSE_VECTOR_S);
       L.polyline([this.view.toLatLng(pose), this.view.toLatLng(end)], { color: "#9d0208", weight: 2, dashArray: "2 4", interactive: false })
         .addTo(this.group);

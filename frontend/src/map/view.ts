@@ -33,6 +33,12 @@ export class MapView {
     return L.latLng(lat, lon);
   }
 
+  /** Metres per screen pixel at the centre of the view (for deciding what is too small to draw). */
+  metresPerPixel(): number {
+    const centre = this.map.getSize().divideBy(2);
+    return this.map.distance(this.map.containerPointToLatLng(centre), this.map.containerPointToLatLng(centre.add([100, 0]))) / 100;
+  }
+
   toNed(latLng: L.LatLng): Ned {
     return this.frame.toNed({ lat: latLng.lat, lon: latLng.lng });
   }

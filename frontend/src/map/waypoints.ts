@@ -9,6 +9,9 @@ import { formatBearing, formatDistance } from "../format";
 import type { Route } from "../route";
 import type { MapView } from "./view";
 
+/** About the width of a leg label, px. */
+const LABEL_PX = 110;
+
 export class WaypointLayer {
   private markers: L.Marker[] = [];
   private readonly line: L.Polyline;
@@ -19,6 +22,7 @@ export class WaypointLayer {
     this.labels = L.layerGroup().addTo(view.map);
     view.map.on("click", (event: L.LeafletMouseEvent) => route.add(view.toNed(event.latlng)));
     route.onChange(() => this.render());
+    view.map.on("zoomend", () => this.render());
   }
 
   private render(): void {
@@ -31,7 +35,9 @@ export class WaypointLayer {
     points.forEach((p, i) => this.markers[i].setLatLng(this.view.toLatLng(p)));
     this.line.setLatLngs(points.map((p) => this.view.toLatLng(p)));
     this.labels.clearLayers();
-    for (const leg of legs(points)) {
+    const metresPerPixel = this.view.metresPerPixel();
+    // A label longer than its leg on screen would cover the waypoints; the plan panel lists it anyway.
+    for (const leg of legs(points).filter((l) => l.length / metresPerPixel > LABEL_PX)) {
       const middle = { north: (leg.from.north + leg.to.north) / 2, east: (leg.from.east + leg.to.east) / 2 };
       L.marker(this.view.toLatLng(middle), {
         interactive: false,
@@ -45,6 +51,7 @@ export class WaypointLayer {
     const marker = L.marker([0, 0], {
       draggable: true,
       autoPan: true,
+      zIndexOffset: 1000, // above the leg labels
       title: `Waypoint ${index + 1}: drag to move, right-click to delete`,
       icon: L.divIcon({ className: "waypoint-marker", html: String(index + 1), iconSize: [22, 22] }),
     });

@@ -18,7 +18,8 @@ export class MissionPanel {
     this.show(null);
   }
 
-  show(mission: Mission | null): void {
+  /** Draw a mission (null: none) as of sim time `now`. */
+  show(mission: Mission | null, now: number | null = null): void {
     const { phases, planning, outside } = stateDiagram(mission);
     this.diagram.innerHTML =
       `<div class="state-row phases">${phases.map(boxHtml).join('<span class="arrow">→</span>')}</div>` +
@@ -27,17 +28,21 @@ export class MissionPanel {
     const m = mission?.metrics;
     this.stats.kind.textContent = mission ? `${mission.kind} ${mission.id}` : "none";
     this.stats.elapsed.textContent = formatDuration(m?.elapsed_s);
-    this.stats.eta.textContent = formatDuration(mission ? remainingS(mission) : null);
+    this.stats.eta.textContent = formatDuration(mission && now !== null ? remainingS(mission, now) : null);
     this.stats.distance.textContent = formatDistance(m?.distance_m);
     this.stats.energy.textContent = formatEnergy(m?.energy_wh);
     this.stats.error.textContent = mission?.error ?? "";
   }
 }
 
-/** Time left on the mission's plan: its duration less the time spent since the mission began. */
-export function remainingS(mission: Pick<Mission, "plan" | "metrics">): number | null {
-  if (!mission.plan) return null;
-  return Math.max(0, mission.plan.duration_s - mission.metrics.elapsed_s);
+/**
+ * Time left on the plan being followed (of a crossing: the current leg's), at sim time `now`: plan
+ * samples are stamped on the bus clock, so it is the last sample's time less now.
+ */
+export function remainingS(mission: Pick<Mission, "plan">, now: number): number | null {
+  const points = mission.plan?.points;
+  if (!points?.length) return null;
+  return Math.max(0, points[points.length - 1].t - now);
 }
 
 function boxHtml(box: StateBox): string {

@@ -5,11 +5,13 @@
  */
 
 import { MANUAL_PERIOD_MS, SAFE_MODE_HOLD_MS } from "../config";
-import { type Axes, type ManualCommand, NO_INPUT, axesFromKeys, axesFromStick, isIdle, manualCommand } from "../manual";
+import { type Axes, type ManualCommand, NO_INPUT, axesFromKeys, axesFromStick, holdS, isIdle, manualCommand } from "../manual";
 import { guardWithHold } from "../ui/hold";
 
 export interface SafeModeActions {
   enterSafeMode(): Promise<void>;
+  /** The simulator's time scale, which turns the dead-man's wall-time hold into vessel time. */
+  timeScale(): Promise<number | "max">;
   sendManual(command: ManualCommand): Promise<void>;
   rearm(): Promise<void>;
 }
@@ -27,6 +29,7 @@ export class SafeModeControl {
   private stick: Pick<Axes, "surge" | "sway"> = { surge: 0, sway: 0 };
   private readonly keys = new Set<string>();
   private sentMoving = false;
+  private holdForS = holdS(1);
   private confirmTimer: number | undefined;
 
   constructor(header: HTMLElement, manualPanel: HTMLElement, private readonly actions: SafeModeActions,
@@ -51,7 +54,8 @@ export class SafeModeControl {
     this.button.disabled = safe;
     this.button.querySelector(".label")!.textContent = safe ? "SAFE MODE ON" : "SAFE MODE";
     this.manual.hidden = !safe;
-    if (!safe) this.release();
+    if (safe) this.run(async () => void (this.holdForS = holdS(await this.actions.timeScale())));
+    else this.release();
   }
 
   private axes(): Axes {
@@ -67,7 +71,7 @@ export class SafeModeControl {
     this.readout.textContent = `surge ${pct(axes.surge)}  sway ${pct(axes.sway)}  yaw ${pct(axes.yaw)}`;
     if (!moving && !this.sentMoving) return;
     this.sentMoving = moving;
-    this.run(() => this.actions.sendManual(manualCommand(moving ? axes : NO_INPUT)));
+    this.run(() => this.actions.sendManual(manualCommand(moving ? axes : NO_INPUT, this.holdForS)));
   }
 
   private release(): void {

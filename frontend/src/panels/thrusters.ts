@@ -5,18 +5,18 @@
  */
 
 import { THRUSTER_FORCE_MAX_N } from "../config";
-import { formatNumber } from "../format";
+import { formatDegrees, formatNumber } from "../format";
 import type { Schemas } from "../api/client";
 
 const NAMES = ["fore", "aft"];
 
 export class ThrusterPanel {
-  private readonly dials: { arrow: SVGLineElement; text: HTMLElement }[];
+  private readonly dials: { arrow: SVGGElement; text: HTMLElement }[];
 
   constructor(element: HTMLElement) {
     element.innerHTML = NAMES.map((name) => dialHtml(name)).join("");
     this.dials = [...element.querySelectorAll(".dial")].map((dial) => ({
-      arrow: dial.querySelector("line")!,
+      arrow: dial.querySelector<SVGGElement>("g.dial-arrow")!,
       text: dial.querySelector(".dial-text") as HTMLElement,
     }));
   }
@@ -29,18 +29,18 @@ export class ThrusterPanel {
         return;
       }
       pointArrow(dial.arrow, th.azimuth_deg, Math.min(1, Math.abs(th.force_n) / THRUSTER_FORCE_MAX_N) * (th.force_n < 0 ? -1 : 1));
-      dial.text.textContent = `${formatNumber(th.azimuth_deg, 0, "°")}  ${formatNumber(th.force_n, 0, "N")}  ${formatNumber(th.rpm, 0, "rpm")}`;
+      dial.text.textContent = `${formatDegrees(th.azimuth_deg)}  ${formatNumber(th.force_n, 0, "N")}  ${formatNumber(th.rpm, 0, "rpm")}`;
     });
   }
 }
 
 export class WindPanel {
-  private readonly arrow: SVGLineElement;
+  private readonly arrow: SVGGElement;
   private readonly text: HTMLElement;
 
   constructor(element: HTMLElement) {
     element.innerHTML = dialHtml("wind");
-    this.arrow = element.querySelector("line")!;
+    this.arrow = element.querySelector<SVGGElement>("g.dial-arrow")!;
     this.text = element.querySelector(".dial-text") as HTMLElement;
   }
 
@@ -51,20 +51,22 @@ export class WindPanel {
     }
     // The arrow shows where the air goes, from the side it comes from: 180 deg off "from".
     pointArrow(this.arrow, wind.from_deg + 180, Math.min(1, wind.speed / 10));
-    this.text.textContent = `${formatNumber(wind.speed, 1, "m/s")} from ${formatNumber(wind.from_deg, 0, "°")}`;
+    this.text.textContent = `${formatNumber(wind.speed, 1, "m/s")} from ${formatDegrees(wind.from_deg)}`;
   }
 }
 
 function dialHtml(name: string): string {
   return `<figure class="dial"><svg viewBox="-22 -22 44 44" width="64" height="64" aria-hidden="true">
-    <circle r="20" class="dial-face"/><line x1="0" y1="0" x2="0" y2="0" class="dial-arrow" marker-end="url(#arrowhead)"/></svg>
+    <circle r="20" class="dial-face"/><g class="dial-arrow"><line x1="0" y1="0" x2="0" y2="0"/><path d="M-4 3 L0 -3 L4 3 Z"/></g></svg>
     <figcaption><b>${name}</b><span class="dial-text">no data</span></figcaption></figure>`;
 }
 
 /** Point a dial's arrow at `deg` (clockwise from up) with length `fraction` of the radius (negative: reversed). */
-function pointArrow(arrow: SVGLineElement, deg: number, fraction: number): void {
-  const rad = (deg * Math.PI) / 180;
-  const r = 18 * fraction;
-  arrow.setAttribute("x2", (r * Math.sin(rad)).toFixed(2));
-  arrow.setAttribute("y2", (-r * Math.cos(rad)).toFixed(2));
+function pointArrow(arrow: SVGGElement, deg: number, fraction: number): void {
+  const length = 17 * Math.abs(fraction);
+  arrow.setAttribute("transform", `rotate(${(deg + (fraction < 0 ? 180 : 0)).toFixed(1)})`);
+  arrow.querySelector("line")!.setAttribute("y2", (-length).toFixed(2));
+  arrow.querySelector("path")!.setAttribute("transform", `translate(0 ${(-length).toFixed(2)})`);
+  // No force, no direction to show: an arrowhead on a zero-length shaft would still point somewhere.
+  arrow.style.visibility = length < 1 ? "hidden" : "visible";
 }

@@ -8,6 +8,11 @@ import uPlot from "uplot";
 import { PLOT_WINDOW_S } from "../config";
 import type { VesselState } from "../api/client";
 
+const atLeastHalf = (_: uPlot, min: number | null, max: number | null): uPlot.Range.MinMax => {
+  const [lo, hi] = uPlot.rangeNum(min ?? 0, max ?? 0, 0.1, true);
+  return [Math.min(lo ?? 0, -0.5), Math.max(hi ?? 0, 0.5)];
+};
+
 export class VelocityPlot {
   private readonly plot: uPlot;
   private readonly columns: number[][] = [[], [], [], []];
@@ -21,7 +26,8 @@ export class VelocityPlot {
         height: 150,
         legend: { live: false },
         cursor: { show: false },
-        scales: { x: { time: false }, ms: { auto: true }, degs: { auto: true } },
+        // At rest every value is 0: keep a span of at least ±0.5 (m/s, deg/s) so the axes still read.
+        scales: { x: { time: false }, ms: { range: atLeastHalf }, degs: { range: atLeastHalf } },
         axes: [
           { label: "sim time (s)", size: 30, labelSize: 14 },
           { scale: "ms", label: "m/s", size: 44, labelSize: 14 },

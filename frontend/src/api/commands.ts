@@ -1,0 +1,50 @@
+/**
+ * What the operator can ask of one vessel, as calls of the typed client: start and abort missions,
+ * preview a transit plan, enter safe mode, steer by hand and re-arm. Each refusal surfaces as an
+ * ApiError carrying the backend's sentence.
+ */
+
+import { type ApiClient, type Schemas, unwrap } from "./client";
+import type { ManualCommand } from "../manual";
+import type { Mission, Trajectory } from "../messages";
+
+type Pose = Schemas["Pose"];
+
+export class VesselCommands {
+  constructor(private readonly api: ApiClient, readonly vessel: string, private readonly mapId: string) {}
+
+  /** Create a mission and start it; resolves to its id. */
+  async startMission(mission: { kind: "waypoints"; waypoints: Pose[] } | { kind: "crossing"; to_berth: string }): Promise<string> {
+    const created = await unwrap(this.api.POST("/api/v1/missions", { body: { vessel: this.vessel, ...mission } }));
+    await unwrap(this.api.POST("/api/v1/missions/{mission_id}/start", { params: { path: { mission_id: created.id } } }));
+    return created.id;
+  }
+
+  async abort(missionId: string): Promise<void> {
+    await unwrap(this.api.POST("/api/v1/missions/{mission_id}/abort", { params: { path: { mission_id: missionId } } }));
+  }
+
+  mission(missionId: string): Promise<Mission> {
+    return unwrap(this.api.GET("/api/v1/missions/{mission_id}", { params: { path: { mission_id: missionId } } }));
+  }
+
+  previewTransit(start: Pose, goal: Pose): Promise<Trajectory> {
+    return unwrap(this.api.POST("/api/v1/plans/transit", { body: { map: this.mapId, start, goal } }));
+  }
+
+  async enterSafeMode(reason: string): Promise<void> {
+    await unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/safe-mode", { params: { path: { vessel_id: this.vessel } }, body: { reason } }));
+  }
+
+  async manual(command: ManualCommand): Promise<void> {
+    await unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/manual", { params: { path: { vessel_id: this.vessel } }, body: command }));
+  }
+
+  async timeScale(): Promise<number | "max"> {
+    return (await unwrap(this.api.GET("/api/v1/sim"))).time_scale;
+  }
+
+  async rearm(): Promise<void> {
+    await unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/rearm", { params: { path: { vessel_id: this.vessel } } }));
+  }
+}

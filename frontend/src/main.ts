@@ -1,0 +1,160 @@
+/**
+ * The console's composition root: sign in, load the vessel's harbour, build the map layers and the
+ * panels, and feed them from the telemetry stream. What the operator does goes to the backend
+ * through VesselCommands; what is shown comes from telemetry or the API's answers.
+ */
+
+import "leaflet/dist/leaflet.css";
+import "uplot/dist/uPlot.min.css";
+import "./style.css";
+
+import { type ApiClient, type VesselState, createApi, unwrap } from "./api/client";
+import { VesselCommands } from "./api/commands";
+import { TokenStore, askForToken } from "./auth";
+import { MISSION_POLL_MS, VIEW_3D_PORT } from "./config";
+import { type NedPose, degToRad, radToDeg } from "./geometry";
+import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
+import { LidarLayer } from "./map/lidar";
+import { PlanLayer } from "./map/plan";
+import { TrafficLayer } from "./map/traffic";
+import { VesselLayer } from "./map/vessel";
+import { MapView } from "./map/view";
+import { WaypointLayer } from "./map/waypoints";
+import type { Mission } from "./messages";
+import { EventList } from "./panels/events";
+import { MissionPanel } from "./panels/mission";
+import { PlanPanel } from "./panels/plan";
+import { SafeModeControl } from "./panels/safeMode";
+import { StatusBar } from "./panels/status";
+import { ThrusterPanel, WindPanel } from "./panels/thrusters";
+import { VelocityPlot } from "./panels/velocityPlot";
+import { Route } from "./route";
+import { TelemetrySocket } from "./telemetry";
+import { Notice, attempt } from "./ui/notice";
+
+const $ = <T extends HTMLElement = HTMLElement>(selector: string) => document.querySelector<T>(selector)!;
+
+const toPose = (p: NedPose) => ({ north: p.north, east: p.east, heading_deg: radToDeg(p.psi) });
+const fromPose = (p: { north: number; east: number; heading_deg: number }): NedPose =>
+  ({ north: p.north, east: p.east, psi: degToRad(p.heading_deg) });
+
+/** Sign in until a token is accepted; returns the vessels the backend knows of. */
+async function signIn(tokens: TokenStore, api: ApiClient, dialog: HTMLDialogElement): Promise<string[]> {
+  let reason = "Enter the operator or observer token the backend printed at start.";
+  for (;;) {
+    if (!tokens.get()) tokens.set(await askForToken(dialog, reason));
+    const { data, response } = await api.GET("/api/v1/vessels");
+    if (response.ok && data) return data;
+    tokens.clear();
+    reason = response.status === 401 ? "That token was refused; check it and try again." : `The backend answered ${response.status}.`;
+  }
+}
+
+function telemetryUrl(vessel: string, token: string): string {
+  const url = new URL("/api/v1/ws/telemetry", location.href);
+  url.protocol = location.protocol === "https:" ? "wss:" : "ws:";
+  url.search = new URLSearchParams({ vessel, token }).toString();
+  return url.toString();
+}
+
+async function main(): Promise<void> {
+  const tokens = new TokenStore();
+  tokens.takeFromAddress();
+  const notice = new Notice($("#notice"));
+  const run = (action: () => Promise<void>) => void attempt(notice, action);
+  const api = createApi(() => tokens.get(), () => notice.error("The token was refused; sign in again."));
+  $<HTMLAnchorElement>("#view-3d").href = `${location.protocol}//${location.hostname}:${VIEW_3D_PORT}/`;
+
+  const [vessel] = await signIn(tokens, api, $<HTMLDialogElement>("#login"));
+  const mapId = (await unwrap(api.GET("/api/v1/maps")))[0].id;
+  const harbour = (await unwrap(api.GET("/api/v1/maps/{map_id}", { params: { path: { map_id: mapId }, query: { frame: "wgs84" } } }))) as HarbourGeoJson;
+  const commands = new VesselCommands(api, vessel, mapId);
+
+  // ---- map
+  const view = new MapView($("#map"), harbour.origin);
+  const berths = berthsOf(harbour, view);
+  view.map.fitBounds(drawHarbour(view, harbour, berths), { padding: [10, 10] });
+  const plans = new PlanLayer(view);
+  const traffic = new TrafficLayer(view);
+  const own = new VesselLayer(view);
+  const lidar = new LidarLayer(view);
+  const route = new Route();
+  new WaypointLayer(view, route);
+
+  // ---- panels
+  let latest: VesselState | null = null;
+  let missionId: string | null = null;
+  const status = new StatusBar($("header.topbar"));
+  const missionPanel = new MissionPanel($("#mission-panel"));
+  const events = new EventList($<HTMLOListElement>("ol.events"));
+  const plot = new VelocityPlot($(".velocity-plot"));
+  const thrusters = new ThrusterPanel($(".thrusters"));
+  const wind = new WindPanel($(".wind"));
+  const started = (id: string) => {
+    missionId = id;
+    notice.info(`Mission ${id} started.`);
+  };
+  const planPanel = new PlanPanel($("#plan-panel"), route, berths, () => latest?.pose ?? null, {
+    startWaypoints: async (poses) => started(await commands.startMission({ kind: "waypoints", waypoints: poses.map(toPose) })),
+    startCrossing: async (berth) => started(await commands.startMission({ kind: "crossing", to_berth: berth.id })),
+    previewTransit: async (goal) => {
+      if (!latest) throw new Error("No vessel position yet: wait for telemetry.");
+      const { north, east, heading_deg } = latest.pose; // a Pose: the API refuses lat/lon in a request
+      const plan = await commands.previewTransit({ north, east, heading_deg }, toPose(goal));
+      plans.showPreview(plan.points);
+      return plan;
+    },
+    abort: async () => {
+      if (missionId) await commands.abort(missionId);
+    },
+  }, run);
+  const safeMode = new SafeModeControl($("header.topbar"), $("#manual-panel"), {
+    enterSafeMode: () => commands.enterSafeMode("operator pressed safe mode"),
+    timeScale: () => commands.timeScale(),
+    sendManual: (command) => commands.manual(command),
+    rearm: () => commands.rearm(),
+  }, run);
+
+  const showMission = (mission: Mission) => {
+    missionPanel.show(mission, latest?.t ?? null);
+    plans.showActive(mission.plan?.points ?? []);
+  };
+  // Metrics are read from the API at 1 Hz while there is a mission; `mission` messages, where the
+  // backend sends them, update the panel in between.
+  window.setInterval(() => {
+    const id = missionId;
+    if (id) commands.mission(id).then((m) => id === missionId && showMission(m), () => undefined);
+  }, MISSION_POLL_MS);
+
+  const onState = (state: VesselState) => {
+    const previous = latest;
+    latest = state;
+    if (previous && state.t < previous.t) own.clearTrack(); // a reset: the sim clock restarted
+    own.update(fromPose(state.pose));
+    plot.add(state);
+    thrusters.update(state.thrusters);
+    wind.update(state.wind);
+    status.showState(state);
+    safeMode.setMode(state.mode);
+    if (state.mission) missionId = state.mission.id;
+    planPanel.setMissionActive(state.mode === "auto");
+  };
+
+  const recent = await unwrap(api.GET("/api/v1/events", { params: { query: { vessel, limit: 30 } } }));
+  [...recent].reverse().forEach((event) => events.add(event));
+
+  new TelemetrySocket(() => telemetryUrl(vessel, tokens.get() ?? ""), {
+    state: onState,
+    event: (event) => events.add(event),
+    mission: showMission,
+    plan: (plan) => plans.showActive(plan.points),
+    lidar: (scan) => lidar.show(scan.points),
+    traffic: (message) => traffic.show(message.vessels),
+    convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),
+  }, (link) => status.showLink(link)).open();
+
+  // The browser tests read the map and layers through this handle.
+  Object.assign(window, { ferryConsole: { map: view.map, frame: view.frame, lidar } });
+}
+
+void main();
