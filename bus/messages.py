@@ -116,10 +116,10 @@ class VesselMode(Message):
 
 
 class ManualCommand(Message):
-    """A dead-man manual command in the body frame: it acts from t for hold_s of bus time, then the
-    thrusters idle (CONTRACT.md `POST /vessels/{id}/manual`)."""
+    """A dead-man manual command in the body frame: it acts for hold_s of bus time from the first
+    control tick that has it, then the thrusters idle (CONTRACT.md `POST /vessels/{id}/manual`)."""
 
-    t: Time
+    t: Time = Field(description="when it was given, s (for the record)")
     surge: float = Field(description="X, N")
     sway: float = Field(description="Y, N")
     yaw: float = Field(description="N, N m")

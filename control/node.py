@@ -13,8 +13,9 @@ on the vessel's event key:
                  so only the integral's disturbance estimate acts, not a stale velocity error
     IDLE         the vessel mode (`ferry/{vessel}/mode`) is idle: hold the pose where this began,
                  whatever references still arrive
-    MANUAL       the vessel mode is safe: no DP; a live dead-man command (`ferry/{vessel}/manual`)
-                 is allocated as it is, otherwise the thrusters idle at zero force
+    MANUAL       the vessel mode is safe: no DP; a dead-man command (`ferry/{vessel}/manual`) is
+                 allocated as it is for its hold_s from the first tick that has it (vessel time, so
+                 the sender's clock does not matter), otherwise the thrusters idle at zero force
 
 A reference is one sample of a trajectory at its time t; the node tracks the newest sample not
 from the future, so a mission runner may publish one period ahead and never race the tick.
@@ -63,6 +64,7 @@ class ControlNode:
         self._references: deque[Reference] = deque(maxlen=REFERENCES_KEPT)
         self._vessel_mode = "auto"
         self._manual: ManualCommand | None = None
+        self._manual_since: float | None = None
         self._next_tick = 0.0
         self._lock = threading.Lock()
         bus.subscribe(keys.nav(vessel), Nav, self._on_nav)
@@ -88,12 +90,13 @@ class ControlNode:
 
     def _on_vessel_mode(self, _key: str, mode: VesselMode) -> None:
         with self._lock:
+            if mode.mode != self._vessel_mode:
+                self._manual = None  # a command given in an earlier safe mode must not act in a later one
             self._vessel_mode = mode.mode
-            self._manual = None  # a command given in an earlier safe mode must not act in a later one
 
     def _on_manual(self, _key: str, command: ManualCommand) -> None:
         with self._lock:
-            self._manual = command
+            self._manual, self._manual_since = command, None
 
     def _reference_at(self, now: float) -> Reference | None:
         due = [r for r in self._references if r.t <= now + EPS_S]
@@ -138,7 +141,11 @@ class ControlNode:
         if self.mode is not Mode.MANUAL:
             self._enter(Mode.MANUAL, now, None)
             self.controller.reset()  # DP's disturbance estimate means nothing after manual control
-        live = manual is not None and now < manual.t + manual.hold_s
+        with self._lock:
+            if manual is not None and manual is self._manual and self._manual_since is None:
+                self._manual_since = now
+            since = self._manual_since
+        live = manual is not None and since is not None and now < since + manual.hold_s
         tau = np.array([manual.surge, manual.sway, manual.yaw]) if live else np.zeros(3)
         return self._command(now, tau, MANUAL_SOURCE)
 

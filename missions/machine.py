@@ -15,12 +15,14 @@ For Paper H's trial (legs Undock, Transit1, Reorient, Transit2, Dock) the declar
     safe_mode   from every state, one transition declared once
     failed      from anywhere in the crossing: a phase's failure, an abort, or a re-arm from safe mode
 
-Undock and dock are one docking sub-machine (plan -> track -> done) reused through `remap`, its
-`done` mapped to the state after it. The transit's wait for its plan is the join of Paper H's
+Undock, dock and Fig. 8's connection are one docking sub-machine (plan -> track -> done) reused
+through `remap`, its `done` mapped to the state after it. The transit's wait for its plan is the join of Paper H's
 orthogonal regions: Transit's entry refuses until the plan is in (missions.phases).
 """
 
 from __future__ import annotations
+
+import logging
 
 from transitions.extensions.nesting import HierarchicalMachine, NestedState
 
@@ -43,6 +45,17 @@ PHASE_STATES = {"ready": "Ready", "finished": "Finished", "connect": "Connect"}
 WATCHDOG_STATES = {"nav_lost": "NavLost"}
 
 
+class _ReboundTrigger(logging.Filter):
+    """pytransitions warns when it binds a trigger to the model a second time, as it does for the
+    docking sub-machine's, declared in two scopes (Undock, Dock); the binding kept is the same one."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not record.getMessage().startswith("Skip binding of")
+
+
+logging.getLogger("transitions.core").addFilter(_ReboundTrigger())
+
+
 class _State(NestedState):
     separator = "."  # state names such as 'transit_1' hold the default '_'
 
@@ -63,7 +76,7 @@ def mission_states(legs: tuple[Leg, ...]) -> list:
         phase.append({"name": leg.state, **DOCKING, "remap": {"done": next_state}}
                      if leg.kind in DOCKING_KINDS else leg.state)
     if _joins_transit(legs):
-        phase.append("connect")
+        phase.append({"name": "connect", **DOCKING, "remap": {"done": legs[1].state}})
     phase.append("finished")
     plans = [leg.plan_state for leg in legs if leg.kind is LegKind.TRANSIT]
     return [
@@ -87,8 +100,7 @@ def _phase_transitions(legs: tuple[Leg, ...]) -> list:
                for leg_a, a, b in zip((None, *legs), order, order[1:])
                if leg_a is None or leg_a.kind not in DOCKING_KINDS]  # a docking leg's exit is its remap
     if _joins_transit(legs):
-        arrived += [{"trigger": "blocked", "source": legs[0].state, "dest": "connect", "conditions": ADMIT},
-                    {"trigger": "arrived", "source": "connect", "dest": legs[1].state, "conditions": ADMIT}]
+        arrived.append({"trigger": "blocked", "source": legs[0].state, "dest": "connect", "conditions": ADMIT})
     return arrived
 
 

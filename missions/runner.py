@@ -21,6 +21,7 @@ for every planner job due by then (missions.planning), re-acking its last instan
 
 from __future__ import annotations
 
+import logging
 import math
 import threading
 import uuid
@@ -41,6 +42,8 @@ from missions.metrics import Metrics
 from missions.mission import Mission, MissionEvent
 from missions.phases import Context, Refusal
 from missions.planning import Planners, PlanWorker
+
+log = logging.getLogger(__name__)
 
 SOURCE = "missions"
 EPS_S = 1e-9
@@ -275,7 +278,12 @@ class MissionRunner:
         if v.nav is not None:
             metrics.update(v.nav, v.actuators)
         mission.ctx.lockstep, mission.ctx.wind_ne = lockstep, self._wind_ne
-        setpoint = mission.tick(now, v.nav)
+        try:
+            setpoint = mission.tick(now, v.nav)
+        except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold
+            log.exception("Mission %s failed in %s", mission.id, mission.state)
+            mission.abort(now, f"{mission.state}: internal error ({type(error).__name__}: {error}).")
+            setpoint = None
         if not mission.running:
             self._publish_mode(vessel, "safe" if v.safe else "idle", f"Mission {mission.id} is {mission.state}.")
         elif setpoint is not None:

@@ -55,3 +55,13 @@ def harness_factory():
     for harness, bus in opened:
         harness.close()
         bus.close()
+
+# A short crossing across the Ravnkloa river with every phase of Paper H's (ravnkloa berth to fosenkaia).
+RIVER_START = (-48.1, 0.0, d(90.0))
+RIVER_UNDOCK = (-37.0, 0.0, d(0.0))
+RIVER_TRANSIT = [(0.0, 0.0, d(0.0)), (0.0, 0.0, d(90.0)), (37.1, 20.0, d(90.0))]
+RIVER_DOCK = (48.1, 20.0, d(90.0))
+
+
+def river_crossing(harness):
+    return harness.runner.create_crossing("milliampere", RIVER_UNDOCK, RIVER_TRANSIT, RIVER_DOCK)

@@ -1,0 +1,63 @@
+"""Safe mode from every state of the crossing (Paper H: operator-triggered, "set vessel in manual
+control mode"; hierarchical, so one transition serves every substate), closed loop at time scale max."""
+
+from __future__ import annotations
+
+import pytest
+
+from planners.types import PlanStatus
+from tests.missions.conftest import RIVER_START, RIVER_UNDOCK, river_crossing
+from tests.utils.harness import V
+from tests.utils.planners import fake_planners
+
+STATES = ["Ready", "Undock", "Connect", "Transit1", "Reorient", "Transit2", "Dock", "Finished", "Failed", "SafeMode"]
+
+
+def blocked_undock(goal) -> PlanStatus:
+    return PlanStatus.INVALID_GOAL if tuple(goal) == RIVER_UNDOCK else PlanStatus.EXACT
+
+
+def reach(harness, mission, state: str) -> None:
+    if state == "Ready":
+        return
+    assert harness.runner.start(mission.id) is None
+    if state == "Failed":
+        assert harness.runner.abort(mission.id) is None
+    elif state == "SafeMode":
+        harness.runner.safe_mode(V, "first time")
+    else:
+        assert harness.run_until(lambda: mission.state == state, limit_s=400.0, chunk_s=0.5), mission.state
+
+
+@pytest.mark.parametrize("state", STATES)
+def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
+    planners = fake_planners(ravnkloa, docking_status=blocked_undock if state == "Connect" else None)
+    harness = harness_factory(ravnkloa, RIVER_START, planners)
+    mission = river_crossing(harness)
+    reach(harness, mission, state)
+    asked_t = harness.sim.t
+    harness.runner.safe_mode(V, "Kayak ahead.")
+    assert mission.state == "SafeMode" and mission.active_states == ["SafeMode"]
+    assert mission.history[-1].state == "SafeMode" and mission.history[-1].entered_t - asked_t <= 0.2
+    assert mission.error == "Safe mode: Kayak ahead." and harness.runner.mode(V) == "safe"
+    harness.run_for(0.2)
+    # Autonomy stops: no reference after the safe-mode instant; DP is off, the thrusters idle.
+    assert all(r.t <= asked_t + 0.1 for r in harness.references)
+    assert harness.node.mode.name == "MANUAL"
+    idle = [c for c in harness.commands if c.t > asked_t + 0.1]
+    assert idle and all(c.source == "manual" and sum(th.force for th in c.thrusters) == 0.0 for c in idle)
+    # A dead-man command acts for its hold time of vessel time, then the thrusters idle again.
+    assert harness.runner.manual(V, surge=150.0, sway=0.0, yaw=0.0, hold_s=6.0) is None
+    sent_t = harness.sim.t
+    harness.run_for(8.0)
+    pushing = "".join("1" if sum(th.force for th in c.thrusters) > 0.0 else "0"
+                      for c in harness.commands if c.t > sent_t)
+    # One run within 60 ticks (6 s at 10 Hz) from the first tick that has the command (the azimuths may
+    # first have to turn, up to 180 deg at 35 deg/s, coasting: control.allocation), then idle.
+    assert "1" in pushing and set(pushing.strip("0")) == {"1"} and pushing.index("1") + len(pushing.strip("0")) <= 61
+    assert pushing.endswith("0" * 18) and len(pushing) >= 79, pushing
+    # Re-arm: the mission is aborted and the vessel idles, DP holding where it is.
+    assert harness.runner.rearm(V) is None
+    harness.run_for(0.3)
+    assert mission.state == "Failed" and harness.runner.mode(V) == "idle" and harness.node.mode.name == "IDLE"
+    assert harness.commands[-1].source == "control"
