@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from maps.geometry import closest_points
+
 K_DOCKING = 8   # Paper G Table 2
 K_TRANSIT = 12  # Paper F: at most 12 half-spaces per corridor region
 
@@ -64,16 +66,6 @@ def convex_set(seed: np.ndarray, segments: np.ndarray = np.empty((0, 2, 2)), poi
     if k is not None:
         kept = kept[np.sort(np.argsort(distance_sq[kept], kind="stable")[:k])]
     return ConvexSet(A=A[kept], b=b[kept], seed=seed, contacts=contacts[kept])
-
-
-def closest_points(seed: np.ndarray, segments: np.ndarray, sigma: np.ndarray) -> np.ndarray:
-    """Paper G eqs. (14)-(18): p_ab = p_a (1 - ω) + p_b ω, ω = clip(-(p_a - p_c)' Σ (p_b - p_a) / |p_b - p_a|²_Σ, 0, 1)."""
-    p_a, p_b = segments[:, 0], segments[:, 1]
-    along = p_b - p_a
-    length_sq = np.einsum("ij,jk,ik->i", along, sigma, along)
-    towards = -np.einsum("ij,jk,ik->i", p_a - seed, sigma, along)
-    omega = np.clip(np.divide(towards, length_sq, out=np.zeros_like(towards), where=length_sq > 0), 0.0, 1.0)
-    return p_a * (1 - omega)[:, None] + p_b * omega[:, None]
 
 
 def non_redundant(A: np.ndarray, b: np.ndarray, seed: np.ndarray) -> np.ndarray:

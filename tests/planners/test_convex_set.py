@@ -7,7 +7,8 @@ from hypothesis.extra.numpy import arrays
 from shapely.geometry import LineString, Point
 
 from maps import load_map
-from planners.convex_set import CONTACT_GRID_M, FAR_M, K_DOCKING, K_TRANSIT, accept_new_set, closest_points, convex_set
+from maps.geometry import closest_points
+from planners.convex_set import CONTACT_GRID_M, FAR_M, K_DOCKING, K_TRANSIT, accept_new_set, convex_set
 from vessel.footprint import footprint_ned
 
 coordinate = st.integers(-60_000, 60_000).map(lambda mm: mm / 1000)  # mm grid: ties and collinearity
