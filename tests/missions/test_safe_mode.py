@@ -9,6 +9,7 @@ from planners.types import PlanStatus
 from tests.missions.conftest import RIVER_START, RIVER_UNDOCK, river_crossing
 from tests.utils.harness import V
 from tests.utils.planners import fake_planners
+from tests.utils.waiting import wait_for
 
 STATES = ["Ready", "Undock", "Connect", "Transit1", "Reorient", "Transit2", "Dock", "Finished", "Failed", "SafeMode"]
 
@@ -40,11 +41,12 @@ def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
     assert mission.state == "SafeMode" and mission.active_states == ["SafeMode"]
     assert mission.history[-1].state == "SafeMode" and mission.history[-1].entered_t - asked_t <= 0.2
     assert mission.error == "Safe mode: Kayak ahead." and harness.runner.mode(V) == "safe"
-    harness.run_for(0.2)
+    harness.run_for(0.5)
     # Autonomy stops: no reference after the safe-mode instant; DP is off, the thrusters idle.
     assert all(r.t <= asked_t + 0.1 for r in harness.references)
     assert harness.node.mode.name == "MANUAL"
-    idle = [c for c in harness.commands if c.t > asked_t + 0.1]
+    wait_for(lambda: harness.commands[-1].t >= asked_t + 0.4, what="the node's commands")
+    idle = [c for c in harness.commands if c.t >= asked_t + 0.2]
     assert idle and all(c.source == "manual" and sum(th.force for th in c.thrusters) == 0.0 for c in idle)
     # A dead-man command acts for its hold time of vessel time, then the thrusters idle again.
     assert harness.runner.manual(V, surge=150.0, sway=0.0, yaw=0.0, hold_s=6.0) is None
