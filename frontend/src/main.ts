@@ -14,6 +14,7 @@ import { TokenStore, askForToken } from "./auth";
 import { MISSION_POLL_MS, VIEW_3D_PORT } from "./config";
 import { type NedPose, degToRad, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
+import { FollowControl } from "./map/follow";
 import { LidarLayer } from "./map/lidar";
 import { PlanLayer } from "./map/plan";
 import { TrafficLayer } from "./map/traffic";
@@ -80,6 +81,8 @@ async function main(): Promise<void> {
   const lidar = new LidarLayer(view);
   const route = new Route();
   new WaypointLayer(view, route);
+  const follow = new FollowControl(view);
+  follow.addTo(view.map);
 
   // ---- panels
   let latest: VesselState | null = null;
@@ -131,6 +134,7 @@ async function main(): Promise<void> {
     latest = state;
     if (previous && state.t < previous.t) own.clearTrack(); // a reset: the sim clock restarted
     own.update(fromPose(state.pose));
+    follow.update(state.pose);
     plot.add(state);
     thrusters.update(state.thrusters);
     wind.update(state.wind);

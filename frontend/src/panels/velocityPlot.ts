@@ -9,8 +9,10 @@ import { PLOT_WINDOW_S } from "../config";
 import type { VesselState } from "../api/client";
 
 const atLeastHalf = (_: uPlot, min: number | null, max: number | null): uPlot.Range.MinMax => {
-  const [lo, hi] = uPlot.rangeNum(min ?? 0, max ?? 0, 0.1, true);
-  return [Math.min(lo ?? 0, -0.5), Math.max(hi ?? 0, 0.5)];
+  const lo = Math.min(min ?? 0, -0.5);
+  const hi = Math.max(max ?? 0, 0.5);
+  const pad = 0.1 * (hi - lo);
+  return [lo - pad, hi + pad];
 };
 
 export class VelocityPlot {
@@ -35,9 +37,9 @@ export class VelocityPlot {
         ],
         series: [
           {},
-          { label: "u", scale: "ms", stroke: "#1f6fb2", width: 1.5 },
-          { label: "v", scale: "ms", stroke: "#2a9d8f", width: 1.5 },
-          { label: "r", scale: "degs", stroke: "#d62828", width: 1.5 },
+          { label: "u (m/s)", scale: "ms", stroke: "#1f6fb2", width: 1.5, points: { show: false } },
+          { label: "v (m/s)", scale: "ms", stroke: "#2a9d8f", width: 1.5, points: { show: false } },
+          { label: "r (deg/s)", scale: "degs", stroke: "#d62828", width: 1.5, points: { show: false } },
         ],
       },
       this.columns as uPlot.AlignedData,
