@@ -52,6 +52,7 @@ def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
     assert harness.runner.manual(V, surge=150.0, sway=0.0, yaw=0.0, hold_s=6.0) is None
     sent_t = harness.sim.t
     harness.run_for(8.0)
+    wait_for(lambda: harness.commands[-1].t >= sent_t + 7.9, what="the node's commands")
     pushing = "".join("1" if sum(th.force for th in c.thrusters) > 0.0 else "0"
                       for c in harness.commands if c.t > sent_t)
     # One run within 60 ticks (6 s at 10 Hz) from the first tick that has the command (the azimuths may
