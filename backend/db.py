@@ -102,8 +102,12 @@ class Database:
             if connection.execute(update(missions).where(missions.c.id == document["id"]).values(**row)).rowcount == 0:
                 connection.execute(insert(missions).values(id=document["id"], created_at=row["updated_at"], **row))
 
-    def record_transition(self, mission_id: str, state: str, entered_t: float, left_t: float | None) -> None:
-        self._insert(transitions, mission_id=mission_id, state=state, entered_t=entered_t, left_t=left_t)
+    def record_transition(self, mission_id: str, state: str, t: float) -> None:
+        """The mission entered `state` at bus time t, leaving the state it was in."""
+        with self.engine.begin() as connection:
+            connection.execute(update(transitions).where((transitions.c.mission_id == mission_id)
+                                                         & transitions.c.left_t.is_(None)).values(left_t=t))
+            connection.execute(insert(transitions).values(mission_id=mission_id, state=state, entered_t=t))
 
     def rows(self, table: Table, limit: int = 100, **where) -> list[dict[str, Any]]:
         """The newest `limit` rows of a table (newest first), filtered by equality on columns."""

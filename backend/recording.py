@@ -1,7 +1,7 @@
 """Recordings: a mission's bus traffic written to an MCAP file (JSON messages with JSON schemas), to
 be replayed or opened in Foxglove.
 
-Every sample under `ferry/**` is written as it arrives, on its own channel (the key is the topic),
+Every sample on the recorded keys is written as it arrives, on its own channel (the key is the topic),
 with the schema of its message type from `bus.catalog`. Chunks are small, so a crash loses at most
 the last chunk; `stop()` writes the summary that makes the file indexable.
 """
@@ -23,22 +23,27 @@ CHUNK_BYTES = 64 * 1024
 
 
 class Recorder:
-    """Records everything on the bus from start() to stop(). Handles samples from any thread."""
+    """Records what is said on some keys from start(path) to stop(). Handles samples from any thread."""
 
-    def __init__(self, bus: Bus, path: Path):
-        self.path = path
+    def __init__(self, bus: Bus, key_expressions: tuple[str, ...] = (f"{keys.ROOT}/**",)):
+        self.path: Path | None = None
         self._lock = threading.Lock()
         self._file = None
         self._writer: Writer | None = None
         self._channels: dict[str, int] = {}
         self._schemas: dict[str, int] = {}
         self.messages = 0
-        bus.subscribe_raw(f"{keys.ROOT}/**", self._on_sample)
+        for key_expression in key_expressions:
+            bus.subscribe_raw(key_expression, self._on_sample)
 
-    def start(self) -> None:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
+    def start(self, path: Path) -> None:
+        """Begin a new file (ending the current one, if any)."""
+        self.stop()
+        path.parent.mkdir(parents=True, exist_ok=True)
         with self._lock:
-            self._file = self.path.open("wb")
+            self.path, self.messages = path, 0
+            self._channels, self._schemas = {}, {}
+            self._file = path.open("wb")
             self._writer = Writer(self._file, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
             self._writer.start(profile="", library="ferry")
 

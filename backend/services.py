@@ -9,6 +9,7 @@ import json
 import logging
 from dataclasses import dataclass, field
 
+from backend.archive import MissionArchive
 from backend.broadcast import Broadcaster
 from backend.core.config import Settings
 from backend.db import Database, database_url
@@ -49,6 +50,8 @@ class Services:
     control_nodes: list[ControlNode] = field(default_factory=list)
     runner: MissionRunner | None = None
     """The mission runner (missions/): crossings, safe mode, manual control; vessel mode and mission."""
+    archive: MissionArchive | None = None
+    """Missions kept in the database and recorded to MCAP, beyond the runner's memory."""
     states: dict[str, VesselState] = field(default_factory=dict)
     """The latest public state per vessel, made once per navigation message."""
 
@@ -61,6 +64,7 @@ class Services:
         services = cls(settings, bus, harbour, Telemetry(bus, settings.vessels),
                        Broadcaster(asyncio.get_running_loop()), db)
         services.runner = MissionRunner(bus, harbour, default_planners(harbour), settings.vessels)
+        services.archive = MissionArchive(db, bus, services.runner, settings.vessels, settings.data_dir)
         services.telemetry.listeners += [services._broadcast, services._persist]
         if settings.viser_port:
             services.view3d = View3D(harbour, settings.host, settings.viser_port)
@@ -115,6 +119,7 @@ class Services:
 
     def close(self) -> None:
         self.runner.close()
+        self.archive.close()
         for node in self.control_nodes:
             node.close()
         if self.simulator is not None:

@@ -70,6 +70,7 @@ class Bus:
         self._publishers: dict[str, zenoh.Publisher] = {}
         self._lock = threading.Lock()
         self._handles: list = []
+        self._closed = False
         self.dropped = 0
         """Samples rejected at decoding since the session opened."""
 
@@ -77,7 +78,10 @@ class Bus:
         self.put(key, message.model_dump_json().encode())
 
     def put(self, key: str, payload: bytes) -> None:
-        """Publish raw bytes (a replay, or a test of what receivers do with bad input)."""
+        """Publish raw bytes (a replay, or a test of what receivers do with bad input). After close()
+        this does nothing: a component still finishing its last period must not crash on shutdown."""
+        if self._closed:
+            return
         with self._lock:
             publisher = self._publishers.get(key)
             if publisher is None:
@@ -144,6 +148,7 @@ class Bus:
         raise TimeoutError(f"No reply on {key} within {timeout_s:g} s.")
 
     def close(self) -> None:
+        self._closed = True
         for handle in self._handles:
             handle.undeclare()
         self._handles.clear()

@@ -15,8 +15,8 @@ NAV = Nav(t=1.0, north=1.0, east=2.0, psi=0.0, u=0.5, v=0.0, r=0.0)
 
 
 def test_recording_holds_what_was_said_until_stop(bus, tmp_path):
-    recorder = Recorder(bus, tmp_path / "m1.mcap")
-    recorder.start()
+    recorder = Recorder(bus)
+    recorder.start(tmp_path / "m1.mcap")
     for k in range(10):
         bus.publish(keys.nav("v"), NAV.model_copy(update={"t": float(k)}))
     bus.publish(keys.event("v"), Event(t=3.0, level="info", source="test", message="Recorded."))

@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Callable
 
 from fastapi import APIRouter, HTTPException, status
+from fastapi.responses import FileResponse
 
 from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
 from backend.api.schemas import MissionCreate, MissionPublic, MissionsPublic, Pose
@@ -23,11 +24,14 @@ def _eta(pose: Pose) -> tuple[float, float, float]:
     return pose.north, pose.east, pose.psi
 
 
+def _not_found(mission_id: str) -> str:
+    return f"There is no mission '{mission_id}'; GET /api/v1/missions lists them."
+
+
 def _mission(runner: MissionRunner, mission_id: str) -> Mission:
     mission = runner.mission(mission_id)
     if mission is None:
-        raise HTTPException(status.HTTP_404_NOT_FOUND,
-                            f"There is no mission '{mission_id}'; GET /api/v1/missions lists them.")
+        raise HTTPException(status.HTTP_404_NOT_FOUND, _not_found(mission_id))
     return mission
 
 
@@ -49,18 +53,39 @@ def create_mission(body: MissionCreate, services: ServicesDep, _role: CurrentOpe
         raise HTTPException(status.HTTP_404_NOT_FOUND, str(error))
     except ValueError as error:
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, str(error))
+    services.archive.keep(mission)
     return mission_public(mission, runner)
 
 
 @router.get("", response_model=MissionsPublic)
 def list_missions(services: ServicesDep, _role: CurrentObserver) -> MissionsPublic:
+    """This run's missions, then those kept from earlier runs of the backend."""
     data = [mission_public(m, services.runner) for m in services.runner.missions()]
+    live = {m.id for m in data}
+    data += [m for m in services.archive.archived() if m.id not in live]
     return MissionsPublic(data=data, count=len(data))
 
 
 @router.get("/{mission_id}", response_model=MissionPublic, responses=NOT_FOUND)
 def get_mission(mission_id: str, services: ServicesDep, _role: CurrentObserver) -> MissionPublic:
-    return mission_public(_mission(services.runner, mission_id), services.runner)
+    mission = services.runner.mission(mission_id)
+    if mission is not None:
+        return mission_public(mission, services.runner)
+    archived = next((m for m in services.archive.archived() if m.id == mission_id), None)
+    if archived is None:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, _not_found(mission_id))
+    return archived
+
+
+@router.get("/{mission_id}/recording", response_class=FileResponse, responses={
+    **NOT_FOUND, 200: {"content": {"application/octet-stream": {}}, "description": "The MCAP file"}})
+def get_recording(mission_id: str, services: ServicesDep, _role: CurrentObserver) -> FileResponse:
+    """The mission's bus traffic as MCAP (JSON messages with JSON schemas), for replay or Foxglove."""
+    path = services.archive.recording_path(mission_id)
+    if not path.is_file():
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"Mission '{mission_id}' has no recording; "
+                            "a mission is recorded from its start.")
+    return FileResponse(path, media_type="application/octet-stream", filename=f"mission-{mission_id}.mcap")
 
 
 @router.post("/{mission_id}/start", response_model=MissionPublic,

@@ -1,0 +1,62 @@
+"""Missions outlive the backend: kept in the database at every transition, recorded to MCAP from
+start to end, and listed again after a restart."""
+
+from __future__ import annotations
+
+from mcap.reader import make_reader
+
+from backend.archive import INTERRUPTED
+from backend.db import transitions
+from tests.api.conftest import OBSERVER, OPERATOR, embedded
+from tests.utils.planners import fake_planners
+from tests.utils.waiting import wait_for
+
+V = "milliampere"
+OP, OBS = {"Authorization": f"Bearer {OPERATOR}"}, {"Authorization": f"Bearer {OBSERVER}"}
+CROSSING = {"vessel": V, "kind": "crossing", "to_berth": "breakwater_quay"}
+
+
+def started(client) -> str:
+    services = client.app.state.services
+    services.runner.planners = fake_planners(services.harbour)
+    wait_for(lambda: services.runner.nav(V) is not None, what="navigation at the runner")
+    mission_id = client.post("/api/v1/missions", json=CROSSING, headers=OP).json()["id"]
+    assert client.post(f"/api/v1/missions/{mission_id}/start", headers=OP).status_code == 200
+    return mission_id
+
+
+def test_a_mission_is_recorded_from_start_to_end(tmp_path):
+    with embedded(tmp_path) as client:
+        mission_id = started(client)
+        assert client.get(f"/api/v1/missions/{mission_id}/recording", headers=OBS).status_code == 200  # growing
+        wait_for(lambda: client.get("/api/v1/events", headers=OBS).json(), what="some events")
+        client.post(f"/api/v1/missions/{mission_id}/abort", headers=OP)
+        response = client.get(f"/api/v1/missions/{mission_id}/recording", headers=OBS)
+    assert response.status_code == 200 and response.headers["content-type"] == "application/octet-stream"
+    path = tmp_path / "download.mcap"
+    path.write_bytes(response.content)
+    with path.open("rb") as f:
+        topics = {channel.topic for _s, channel, _m in make_reader(f).iter_messages()}
+    assert {f"ferry/{V}/nav", f"ferry/{V}/mission", f"ferry/{V}/actuators/cmd", "ferry/sim/clock"} <= topics
+
+
+def test_missions_and_transitions_survive_a_restart(tmp_path):
+    with embedded(tmp_path) as client:
+        done = started(client)
+        client.post(f"/api/v1/missions/{done}/abort", headers=OP)
+        under_way = started(client)
+    with embedded(tmp_path) as client:
+        missions = {m["id"]: m for m in client.get("/api/v1/missions", headers=OBS).json()["data"]}
+        assert missions[done]["state"] == "Failed" and missions[done]["error"] == "Aborted by the operator."
+        assert missions[under_way]["state"] == "Failed" and missions[under_way]["error"] == INTERRUPTED
+        assert client.get(f"/api/v1/missions/{done}", headers=OBS).json()["id"] == done
+        states = [row["state"] for row in client.app.state.services.db.rows(transitions, mission_id=done)]
+        assert states[-1] == "Ready" and states[0] == "Failed"  # newest first
+        audit = client.get("/api/v1/audit", headers=OBS).json()
+        assert [r["path"] for r in audit].count("/api/v1/missions") == 2
+
+
+def test_recording_of_an_unknown_mission(client, observer):
+    response = client.get("/api/v1/missions/nope/recording", headers=observer)
+    assert response.status_code == 404
+    assert response.json() == {"detail": "Mission 'nope' has no recording; a mission is recorded from its start."}
