@@ -115,12 +115,12 @@ def turn_at_rest(eta: np.ndarray, psi_to: float) -> tuple[np.ndarray, np.ndarray
     """Samples t (n,), x (n, 6) of turning on the spot from eta to heading psi_to (the short way) at
     TURN_RATE, and its water work (eq. 16)."""
     turn = float(wrap_angle(psi_to - eta[2]))
-    steps = max(1, math.ceil(abs(turn) / TURN_RATE))
+    steps = math.ceil(abs(turn) / TURN_RATE - 1e-9)  # none, one sample, when already facing psi_to
     t = np.linspace(0.0, abs(turn) / TURN_RATE, steps + 1)
     x = np.zeros((steps + 1, 6))
     x[:, :2], x[:, 2] = eta[:2], eta[2] + np.linspace(0.0, turn, steps + 1)
     x[1:-1, 5] = math.copysign(TURN_RATE, turn)
-    return t, x, water_work(x, float(t[1])) if steps > 1 else 0.0
+    return t, x, water_work(x, float(t[1])) if steps else 0.0
 
 
 def _assemble(nodes: dict, goal_key, start: np.ndarray, goal: np.ndarray, headings: np.ndarray, primitives,
