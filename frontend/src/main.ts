@@ -130,9 +130,7 @@ async function main(): Promise<void> {
   }, MISSION_POLL_MS);
 
   const onState = (state: VesselState) => {
-    const previous = latest;
     latest = state;
-    if (previous && state.t < previous.t) own.clearTrack(); // a reset: the sim clock restarted
     own.update(fromPose(state.pose));
     follow.update(state.pose);
     plot.add(state);

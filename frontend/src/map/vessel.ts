@@ -10,6 +10,8 @@ import { TRACK_POINTS, TRACK_STEP_M, VESSEL_BEAM_M, VESSEL_LENGTH_M } from "../c
 import type { MapView } from "./view";
 
 const CHEVRON_PX = 28;
+/** Choice: more than this between updates (10 Hz; milliAmpere makes about 2 m/s) is a reset, m. */
+const TRACK_JUMP_M = 20;
 
 export class VesselLayer {
   private readonly hull: L.Polygon;
@@ -48,6 +50,9 @@ export class VesselLayer {
     }
     this.chevron.getElement()!.querySelector("svg")!.style.transform = `rotate(${radToDeg(pose.psi)}deg)`;
     const last = this.trackNed[this.trackNed.length - 1];
+    // A jump no hull can make between two updates is a reset of the simulator: the track restarts
+    // rather than draw a line across the harbour.
+    if (last && distance(last, pose) > TRACK_JUMP_M) this.clearTrack();
     if (!last || distance(last, pose) >= TRACK_STEP_M) {
       this.trackNed.push(pose);
       this.track.addLatLng(this.view.toLatLng(pose));
@@ -58,8 +63,7 @@ export class VesselLayer {
     }
   }
 
-  /** A reset moves the vessel without sailing: the old track would draw a line across land. */
-  clearTrack(): void {
+  private clearTrack(): void {
     this.trackNed.length = 0;
     this.track.setLatLngs([]);
   }

@@ -67,6 +67,6 @@ function pointArrow(arrow: SVGGElement, deg: number, fraction: number): void {
   arrow.setAttribute("transform", `rotate(${(deg + (fraction < 0 ? 180 : 0)).toFixed(1)})`);
   arrow.querySelector("line")!.setAttribute("y2", (-length).toFixed(2));
   arrow.querySelector("path")!.setAttribute("transform", `translate(0 ${(-length).toFixed(2)})`);
-  // No force, no direction to show: an arrowhead on a zero-length shaft would still point somewhere.
-  arrow.style.visibility = length < 1 ? "hidden" : "visible";
+  // Too little force for a shaft: an arrowhead alone at the hub would still seem to point somewhere.
+  arrow.style.visibility = length < 4 ? "hidden" : "visible";
 }

@@ -1,6 +1,7 @@
 /** One line at the top of the map telling the operator what was refused and why. */
 
-const SHOW_MS = 6000;
+/** Choice: long enough to read a refusal's sentence twice. */
+const SHOW_MS = 10_000;
 
 export class Notice {
   private timer: number | undefined;
