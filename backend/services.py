@@ -9,6 +9,8 @@ import json
 import logging
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from backend.archive import MissionArchive
 from backend.broadcast import Broadcaster
 from backend.core.config import Settings
@@ -25,6 +27,8 @@ from maps.harbour import HarbourMap
 from maps.loader import load_map
 from missions.planning import default_planners
 from missions.runner import MissionRunner
+from sim.config import SimConfig
+from sim.lidar import LidarConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
 
@@ -77,7 +81,8 @@ class Services:
         """The embedded default: the simulator and, per vessel, the DP node that would run aboard."""
         start = self.start_berth()
         self.simulator = Simulator({v: SimState(eta=start.eta) for v in self.settings.vessels}, bus=self.bus,
-                                   time_scale=self.settings.time_scale)
+                                   config=SimConfig(lidar=LidarConfig()), time_scale=self.settings.time_scale,
+                                   obstacles=self.harbour.land_edges)
         self.control_nodes = [ControlNode(self.bus, v) for v in self.settings.vessels]
         self.simulator.start()
 
@@ -93,6 +98,8 @@ class Services:
         elif kind == "traffic":
             payload = {"type": "traffic", "t": message.t,
                        "targets": [target_public(t).model_dump(mode="json") for t in message.targets]}
+        elif kind == "lidar":
+            payload = {"type": "lidar", "t": message.t, "points": message.points}
         else:
             payload = {"type": kind, **message.model_dump(mode="json")}
         self.broadcaster.publish(vessel, json.dumps(payload))
@@ -102,6 +109,8 @@ class Services:
             self.view3d.draw_vessel(vessel, message.north, message.east, message.psi)
         elif kind == "traffic":
             self.view3d.draw_traffic(message.targets)
+        elif kind == "lidar" and message.points:
+            self.view3d.draw_lidar(vessel, np.array(message.points))
 
     def _persist(self, vessel: str, kind: str, message) -> None:
         if kind == "event":

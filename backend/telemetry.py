@@ -11,11 +11,14 @@ from typing import Callable
 from pydantic import BaseModel
 
 from bus import keys
-from bus.messages import ActuatorState, Clock, Event, Nav, Traffic, Wind
+from bus.messages import ActuatorState, Clock, Event, LidarScan, Nav, Traffic, Wind
 from bus.session import Bus
 
+LIDAR_EVERY = 5
+"""Choice: listeners hear every fifth scan (2 Hz): enough to watch, a fifth of the load on browsers."""
+
 Listener = Callable[[str | None, str, BaseModel], None]
-"""listener(vessel, kind, message): kind 'nav' or 'event' of one vessel, or 'traffic' (vessel None)."""
+"""listener(vessel, kind, message): kind 'nav', 'event' or 'lidar' of one vessel, or 'traffic' (vessel None)."""
 
 
 @dataclass
@@ -30,10 +33,12 @@ class Telemetry:
         self.clock: Clock | None = None
         self.wind: Wind | None = None
         self.traffic: Traffic | None = None
+        self._scans: dict[str, int] = {}
         self.listeners: list[Listener] = []
         bus.subscribe(f"{keys.ROOT}/*/nav", Nav, self._on_nav)
         bus.subscribe(f"{keys.ROOT}/*/actuators/state", ActuatorState, self._on_actuators)
         bus.subscribe(f"{keys.ROOT}/*/event", Event, self._on_event)
+        bus.subscribe(f"{keys.ROOT}/*/lidar", LidarScan, self._on_lidar)
         bus.subscribe(keys.CLOCK, Clock, lambda _key, clock: setattr(self, "clock", clock))
         bus.subscribe(keys.WIND, Wind, lambda _key, wind: setattr(self, "wind", wind))
         bus.subscribe(keys.TRAFFIC, Traffic, self._on_traffic)
@@ -59,3 +64,9 @@ class Telemetry:
     def _on_traffic(self, key: str, traffic: Traffic) -> None:
         self.traffic = traffic
         self._notify(key, "traffic", traffic)
+
+    def _on_lidar(self, key: str, scan: LidarScan) -> None:
+        vessel = keys.vessel_of(key)
+        count = self._scans[vessel] = self._scans.get(vessel, -1) + 1
+        if count % LIDAR_EVERY == 0:
+            self._notify(key, "lidar", scan)

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from bus import keys
-from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, Event, ManualCommand, Message, MissionState,
+from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, Event, LidarScan, ManualCommand, Message,
+                          MissionState,
                           Nav, Reference, Traffic, VesselMode, Wind)
 
 _VESSEL_LEAVES: dict[str, type[Message]] = {
@@ -13,6 +14,7 @@ _VESSEL_LEAVES: dict[str, type[Message]] = {
     "reference": Reference,
     "mission": MissionState,
     "event": Event,
+    "lidar": LidarScan,
     "mode": VesselMode,
     "manual": ManualCommand,
 }

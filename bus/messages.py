@@ -137,6 +137,16 @@ class MissionState(Message):
     error: str | None = Field(None, max_length=500)
 
 
+class LidarScan(Message):
+    """One 2-D scan: where it was taken from, and the returns in NED (no return: no point)."""
+
+    t: Time
+    north: float = Field(description="sensor position, m, NED")
+    east: float = Field(description="sensor position, m, NED")
+    psi: float = Field(description="sensor heading, rad")
+    points: tuple[tuple[float, float], ...] = Field(description="returns [north, east], m, in ray order")
+
+
 class TargetState(Message):
     """Another vessel, as the world reports it (a simulated AIS)."""
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from sim.lidar import LidarConfig
+
 STEP_S = 0.05
 """Choice: fixed RK4 step. Halving it changes a 60 s trajectory by < 1e-4 relative (tests/sim)."""
 
@@ -39,4 +41,7 @@ class SimConfig:
     step_s: float = STEP_S
     output_period_s: float = OUTPUT_PERIOD_S
     seed: int = 0
+    lidar: LidarConfig | None = None
+    """Scan and publish lidar with the other outputs when set: 10 Hz, the Velodyne VLP-16's rate
+    (Paper G Table 1). A scan costs about a millisecond, so runs that need none leave it off."""
     gnss_noise: GnssNoise = field(default_factory=GnssNoise)

@@ -18,15 +18,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bus import keys
-from bus.messages import (ActuatorCmd, ActuatorState, AddTarget, Clock, ClockAck, GetClock, RemoveTarget, ResetVessel,
+from bus.messages import (ActuatorCmd, ActuatorState, AddTarget, Clock, ClockAck, GetClock, LidarScan, RemoveTarget,
+                          ResetVessel,
                           SetTimeScale, SetWind, SimReply, SimRequest, TargetState, ThrusterState, TimeScale, Traffic,
                           Wind)
 from bus.session import Bus
 from sim.clock import Lockstep, Pacer
 from sim.config import MAX_TIME_SCALE, WIND_PERIOD_S, SimConfig
 from sim.navigation import measure
+from sim.lidar import Lidar
 from sim.plant import Plant, SimState, ThrusterCmd
-from sim.traffic import Target, advance
+from sim.traffic import Target, advance, segments
 from sim.wind import WindField, WindSettings
 
 log = logging.getLogger(__name__)
@@ -42,7 +44,9 @@ class SimVessel:
 
 class Simulator:
     def __init__(self, vessels: dict[str, SimState], bus: Bus | None = None, config: SimConfig = SimConfig(),
-                 wind: WindSettings = WindSettings(), time_scale: TimeScale = 1.0):
+                 wind: WindSettings = WindSettings(), time_scale: TimeScale = 1.0,
+                 obstacles: np.ndarray = np.empty((0, 2, 2))):
+        """`obstacles`: segments (N, 2, 2) [north, east] a lidar sees, the map's coast (HarbourMap.land_edges)."""
         for vessel in vessels:
             keys.check_vessel_id(vessel)
         self.config = config
@@ -52,7 +56,10 @@ class Simulator:
         self.pacer = Pacer(time_scale)
         self.lockstep = Lockstep()
         # Independent streams, so adding noise to navigation does not change the gusts.
-        wind_rng, self._nav_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(2))
+        wind_rng, self._nav_rng, self._lidar_rng = (
+            np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(3))
+        self.obstacles = obstacles
+        self.lidar = Lidar(config.lidar) if config.lidar is not None else None
         self.wind = WindField(wind, wind_rng)
         self.wind_ne = np.zeros(2)
         self.traffic: dict[str, Target] = {}
@@ -179,6 +186,17 @@ class Simulator:
         return Wind(t=self.t, speed=s.speed, from_angle=s.from_angle, gust_std=s.gust_std,
                     north=self.wind_ne[0], east=self.wind_ne[1])
 
+    def scan(self, vessel: str) -> LidarScan:
+        """What the vessel's lidar sees now: the coast, and the hulls of the targets."""
+        eta = self.vessels[vessel].state.eta
+        seen = np.concatenate([self.obstacles, segments(list(self.traffic.values()))])
+        points = np.round(self.lidar.scan(eta, seen, self._lidar_rng).points_ned, 3)
+        return LidarScan(t=self.t, north=eta[0], east=eta[1], psi=eta[2], points=tuple(map(tuple, points)))
+
+    def _publish_scans(self) -> None:
+        for vessel in self.vessels:
+            self.bus.publish(keys.lidar(vessel), self.scan(vessel))
+
     def traffic_message(self) -> Traffic:
         return Traffic(t=self.t, targets=tuple(
             TargetState(id=t.id, north=t.north, east=t.east, course=t.course, speed=t.speed, length=t.length,
@@ -193,6 +211,8 @@ class Simulator:
             self.bus.publish(keys.actuators_state(vid), ActuatorState(t=self.t, thrusters=tuple(
                 ThrusterState(force=f, azimuth=a, rpm=n)
                 for f, a, n in zip(state.thrust, state.azimuth, state.rpm))))
+        if self.lidar is not None:
+            self._publish_scans()
         self.bus.publish(keys.CLOCK, self.clock())
         if self.traffic or self._traffic_heard:
             self.bus.publish(keys.TRAFFIC, self.traffic_message())

@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 
 from bus import keys
-from bus.messages import (ActuatorCmd, ClockAck, Nav, ResetVessel, SetTimeScale, SetWind, SimReply, SimRequest,
-                          ThrusterCommand)
+from bus.messages import (ActuatorCmd, ClockAck, LidarScan, Nav, ResetVessel, SetTimeScale, SetWind, SimReply,
+                          SimRequest, ThrusterCommand)
+from maps.loader import load_map
 from sim.clock import Lockstep
 from sim.config import GnssNoise, SimConfig
+from sim.lidar import LidarConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
 from sim.wind import WindField, WindSettings
@@ -133,3 +135,17 @@ def test_lockstep_waits_for_a_participant_that_keeps_acking_the_same_instant():
     assert lockstep.wait(0.1) == [] and time.monotonic() - start >= 0.4
     worker.join()
     assert lockstep.participants == ["runner"]
+
+
+def test_lidar_scans_are_published_with_the_outputs(bus):
+    box = load_map("box_harbour")
+    berth = next(iter(box.berths.values()))
+    scans: list[LidarScan] = []
+    bus.subscribe(keys.lidar(V), LidarScan, lambda _k, scan: scans.append(scan))
+    sim = Simulator({V: SimState(eta=berth.eta)}, bus=bus, config=SimConfig(lidar=LidarConfig()),
+                    time_scale="max", obstacles=box.land_edges)
+    sim.run_for(1.0)
+    wait_for(lambda: len(scans) == 10, what="10 scans in a second of sim time")
+    points = np.array(scans[-1].points)
+    assert len(points) > 1000  # a walled basin returns nearly every ray
+    assert np.all(np.hypot(*(points - berth.eta[:2]).T) <= 100.0 + 0.2)

@@ -71,3 +71,14 @@ def test_a_slow_client_is_decimated_not_waited_for():
         assert await slow.next() is None  # dropped for never reading
 
     asyncio.run(scenario())
+
+
+def test_lidar_reaches_the_stream_decimated(client):
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        kinds = []
+        while kinds.count("lidar") < 2:
+            message = json.loads(ws.receive_text())
+            kinds.append(message["type"])
+    assert len(message["points"]) > 50 and len(message["points"][0]) == 2  # the quay beside the berth
+    between = kinds[kinds.index("lidar") + 1:-1]
+    assert between.count("state") >= 4  # about one scan in five reaches the browser
