@@ -1,0 +1,143 @@
+"""The crossing machine as declared (pytransitions data, Paper H Fig. 4 with Fig. 8's branch) and as
+run by the phases: each phase's refused-entry sentence, the transactional switch, and every declared
+transition taken at least once (a kinematic vessel, no simulator)."""
+
+from __future__ import annotations
+
+import math
+import threading
+
+import pytest
+
+from missions.legs import crossing_legs, waypoint_legs
+from missions.machine import all_transitions, mission_states, mission_transitions
+from planners.types import PlanStatus
+from tests.missions.conftest import (DOCK, RIVER_DOCK, RIVER_START, RIVER_TRANSIT, RIVER_UNDOCK, TRANSIT,
+                                     UNDOCK)
+from tests.utils.kinematic import KinematicVessel
+from tests.utils.planners import FakeTransit, failing_transit, fake_planners
+
+PAPER_H_LEGS = crossing_legs(UNDOCK, TRANSIT, DOCK)
+RIVER_LEGS = crossing_legs(RIVER_UNDOCK, RIVER_TRANSIT, RIVER_DOCK)
+
+
+def region(states, name):
+    crossing = states[0]
+    return next(r for r in crossing["parallel"] if r["name"] == name)
+
+
+def names(children):
+    return [c if isinstance(c, str) else c["name"] for c in children]
+
+
+def test_paper_h_declaration_reads_as_table_ii():
+    states = mission_states(PAPER_H_LEGS)
+    assert [leg.name for leg in PAPER_H_LEGS] == ["Undock", "Transit1", "Reorient", "Transit2", "Dock"]
+    assert names(region(states, "phase")["children"]) == [
+        "ready", "undock", "transit_1", "reorient", "transit_2", "dock", "connect", "finished"]
+    assert names(region(states, "planning")["children"]) == ["idle", "plan_transit_1", "plan_transit_2", "planned"]
+    assert names(region(states, "watchdogs")["children"]) == ["nav_ok", "nav_lost"]
+    assert names(states) == ["crossing", "safe_mode", "failed"]
+
+
+def test_safe_mode_is_declared_once_and_the_docking_sub_machine_is_reused_by_remap():
+    assert [t for t in mission_transitions() if t[0] == "safe_mode"] == [["safe_mode", "*", "safe_mode"]]
+    docking = {c["name"]: c for c in region(mission_states(PAPER_H_LEGS), "phase")["children"] if isinstance(c, dict)}
+    assert {name: c["remap"] for name, c in docking.items()} == {
+        "undock": {"done": "transit_1"}, "dock": {"done": "finished"}, "connect": {"done": "transit_1"}}
+    assert len({id(c["children"]) for c in docking.values()}) == 1  # one sub-machine, three uses
+
+
+def test_a_waypoint_mission_is_transit_legs_planned_in_turn():
+    legs = waypoint_legs([(10.0, 0.0, 0.0), (10.0, 0.0, math.pi), (0.0, 0.0, math.pi)])
+    assert [leg.name for leg in legs] == ["Transit1", "Reorient", "Transit2"]
+    assert names(region(mission_states(legs), "phase")["children"]) == [
+        "ready", "transit_1", "reorient", "transit_2", "finished"]
+
+
+@pytest.fixture
+def kinematic(ravnkloa):
+    opened = []
+
+    def make(legs=RIVER_LEGS, start=RIVER_START, **planner_options):
+        vessel = KinematicVessel(ravnkloa, fake_planners(ravnkloa, **planner_options), legs, start)
+        opened.append(vessel)
+        return vessel
+
+    yield make
+    for vessel in opened:
+        vessel.close()
+
+
+REFUSALS = {
+    "undock": "Undock: the undock pose is on land or outside the map.",
+    "dock": "Dock: the berth pose is on land or outside the map.",
+    "transit_1": "Transit1: the transit plan is not ready.",
+    "connect": "Connect: the Transit1 plan it joins is not ready.",
+    "reorient": "Reorient: navigation is lost, so the vessel's pose is unknown.",
+}
+
+
+@pytest.mark.parametrize("state", sorted(REFUSALS))
+def test_each_phase_refuses_entry_in_one_sentence(ravnkloa, kinematic, state):
+    on_land = (-90.0, 0.0, 0.0)  # the south bank
+    legs = crossing_legs(on_land, RIVER_TRANSIT, on_land) if state in ("undock", "dock") else RIVER_LEGS
+    vessel = kinematic(legs=legs)
+    phase, ctx = vessel.mission.phases[state], vessel.mission.ctx
+    ctx.nav = None if state == "reorient" else vessel.nav()
+    assert phase.enter(ctx).reason == REFUSALS[state]
+
+
+def test_a_waypoint_mission_refuses_to_start_without_navigation(kinematic):
+    vessel = kinematic(legs=waypoint_legs([(0.0, 0.0, 0.0)]))
+    vessel.mission.ctx.nav = None
+    assert vessel.mission.start(0.0, None).reason == "Transit: navigation is lost, so the vessel's pose is unknown."
+    assert vessel.mission.state == "Ready" and vessel.mission.started_t is None
+
+
+def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
+    """Transit1 refuses until its plan is in (Paper H's join): Undock stays, holding the undock pose."""
+    release, plan = threading.Event(), FakeTransit(ravnkloa)
+    vessel = kinematic(transit=lambda request: release.wait(10.0) and plan(request))
+    vessel.mission.ctx.lockstep = False  # real time: the plan is in when it is done, not at a set instant
+    events = []
+    vessel.mission.listeners.append(lambda _mission, event: events.append(event.message))
+    vessel.start()
+    assert not vessel.run_until(lambda: vessel.mission.state != "Undock" and vessel.mission.state != "Ready", 200.0)
+    undock = vessel.mission.active["phase"]
+    assert vessel.mission.state == "Undock" and undock.trajectory is not None
+    assert math.dist(vessel.eta[:2], RIVER_UNDOCK[:2]) < 0.01  # arrived, and waiting there
+    assert events.count("Transit1: the transit plan is not ready.") == 1  # said once, not at 10 Hz
+    release.set()
+    assert vessel.run_until(lambda: vessel.mission.state == "Transit1", 10.0)
+
+
+def test_every_declared_transition_is_taken(kinematic):
+    normal = kinematic()
+    assert normal.start() is None
+    assert normal.run_until(lambda: normal.mission.state == "Transit1", 400.0)
+    normal.navigating = False  # the fix is lost for 3 s, then back
+    normal.run_until(lambda: False, 3.0)
+    normal.navigating = True
+    assert normal.run_until(lambda: normal.mission.terminal, 900.0) and normal.mission.state == "Finished"
+    normal.mission.safe_mode(normal.now, "after the crossing")
+    normal.mission.safe_mode(normal.now, "again")
+    normal.mission.rearm(normal.now)
+    normal.mission.safe_mode(normal.now, "from Failed")
+
+    blocked = kinematic(docking_status=lambda goal: PlanStatus.INVALID_GOAL if tuple(goal) == RIVER_UNDOCK
+                        else PlanStatus.EXACT)
+    blocked.start()
+    assert blocked.run_until(lambda: blocked.mission.state == "Transit1", 400.0)
+    aborted = kinematic()
+    aborted.start()
+    aborted.mission.abort(0.0, "test")
+    failed = kinematic(transit=failing_transit(PlanStatus.INFEASIBLE))
+    failed.start()
+    failed.run_until(lambda: failed.mission.terminal, 10.0)
+    fired = normal.fired + blocked.fired + aborted.fired + failed.fired
+    declared = all_transitions(normal.mission.machine)
+    missing = [t for t in declared if not any(
+        trigger == t["trigger"] and t["source"].endswith(source) and t["dest"].endswith(dest)
+        for trigger, source, dest in fired)]
+    assert missing == [] and len(declared) == 22
