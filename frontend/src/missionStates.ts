@@ -34,9 +34,11 @@ export function familyOf(state: string): string {
 export function stateDiagram(mission: Pick<Mission, "kind" | "active_states" | "history"> | null): StateDiagram {
   const active = mission?.active_states ?? [];
   const visited = (mission?.history ?? []).map((h) => h.state);
-  const known = new Set([...PHASES, ...PLANNING, ...OUTSIDE]);
-  // States the console does not know of still appear, in the order met.
-  const extra = [...new Set([...visited, ...active].map(familyOf))].filter((f) => !known.has(f));
+  const crossing = !mission || mission.kind === "crossing";
+  // A crossing sails its known phases; another kind (waypoints) is drawn from the phases it reports,
+  // in the order met. States the console does not know of still appear, before Finished.
+  const drawnElsewhere = new Set([...(crossing ? PHASES : ["Ready", "Finished"]), ...PLANNING, ...OUTSIDE]);
+  const extra = [...new Set([...visited, ...active].map(familyOf))].filter((f) => !drawnElsewhere.has(f));
   const box = (family: string): StateBox => {
     const current = active.find((s) => familyOf(s) === family);
     const seen = [...visited].reverse().find((s) => familyOf(s) === family);
@@ -46,8 +48,7 @@ export function stateDiagram(mission: Pick<Mission, "kind" | "active_states" | "
       status: current ? "active" : seen ? "done" : "pending",
     };
   };
-  // A crossing sails its known phases; another kind (waypoints) is drawn from what it reports.
-  const middle = !mission || mission.kind === "crossing" ? PHASES.slice(1, -1) : [];
+  const middle = crossing ? PHASES.slice(1, -1) : [];
   return {
     phases: ["Ready", ...middle, ...extra, "Finished"].map(box),
     planning: PLANNING.map(box),

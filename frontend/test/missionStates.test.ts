@@ -38,9 +38,14 @@ describe("stateDiagram", () => {
   });
 
   it("draws another kind of mission from the states it reports, in the order met", () => {
-    const diagram = stateDiagram({ kind: "waypoints", active_states: ["Waypoint3"], history: history("Ready", "Waypoint1", "Waypoint2") });
-    expect(diagram.phases.map((b) => b.family)).toEqual(["Ready", "Waypoint", "Finished"]);
-    expect(diagram.phases.find((b) => b.family === "Waypoint")).toEqual({ family: "Waypoint", label: "Waypoint3", status: "active" });
+    const diagram = stateDiagram({ kind: "waypoints", active_states: ["Transit2"], history: history("Ready", "Transit1", "Reorient") });
+    expect(diagram.phases.map((b) => b.family)).toEqual(["Ready", "Transit", "Reorient", "Finished"]);
+    expect(diagram.phases[1]).toEqual({ family: "Transit", label: "Transit2", status: "active" });
+  });
+
+  it("keeps a crossing's unknown states before Finished", () => {
+    const diagram = stateDiagram({ kind: "crossing", active_states: ["Connect"], history: history("Ready", "Undock") });
+    expect(diagram.phases.map((b) => b.family).slice(-2)).toEqual(["Connect", "Finished"]);
   });
 });
 
