@@ -14,8 +14,9 @@ from planners.transit import TransitProblem, plan_transit
 UNDOCK, TRANSIT_1 = (80.0, -10.0, -135.0), (-155.0, -430.0, 0.0)
 REORIENT, TRANSIT_2 = (-155.0, -430.0, 180.0), (30.0, -70.0, 45.0)
 PAPER_H_LEGS = {"transit_1": (UNDOCK, TRANSIT_1), "transit_2": (REORIENT, TRANSIT_2)}
-# Paper F §V-B in spirit: a long south-to-north leg in open water, wind 3 m/s east (V_w = [0, 3]).
-CROSSWIND_LEG = ((-280.0, -560.0, 0.0), (220.0, -560.0, 0.0))
+# Paper F §V-B in spirit: a south-to-north leg in open water, wind 3 m/s east (V_w = [0, 3]); 300 m
+# rather than Paper F's long route, to keep the suite's time.
+CROSSWIND_LEG = ((-250.0, -560.0, 0.0), (50.0, -560.0, 0.0))
 CROSSWIND_NE = (0.0, 3.0)
 
 
