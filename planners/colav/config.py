@@ -1,0 +1,144 @@
+"""Every parameter of the COLREGs collision avoidance in one place (Paper D, Eriksen, Bitar et al. 2020).
+
+Paper D sizes everything for the Telemtron, an 18 m/s boat run at 7-8 m/s in its scenarios (S3: 7.8
+m/s, S1 >= 7.33 m/s; reference/thesis-paperD-colregs.md §5.1), at sea, with km-scale ellipses. Here
+every distance is scaled by DISTANCE_SCALE and every time by TIME_SCALE, so speeds scale by their
+ratio: the paper's 7.5 m/s becomes milliAmpere's 1.5 m/s nominal transit speed, and a scenario of
+the paper keeps its geometry in units of time-to-go. Derived quantities follow: rates (1/s) by
+1/TIME_SCALE, accelerations by DISTANCE_SCALE/TIME_SCALE², 1/m gains by 1/DISTANCE_SCALE. Each value
+below is `paper value (citation) * scale`, so the thesis's number stays readable; values the thesis
+does not give are marked as choices.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+DISTANCE_SCALE = 1.0 / 20.0
+"""Choice: Paper D's metres to ours. Its 600 m x 225 m obstacle ellipse becomes 30 m x 11.25 m, six
+ferry lengths by two, a domain a 10 m harbour boat can respect in Trondheim's canals."""
+
+TIME_SCALE = 1.0 / 4.0
+"""Choice: Paper D's seconds to ours, so speeds scale by DISTANCE_SCALE / TIME_SCALE = 1/5 (7.5 m/s
+to 1.5 m/s). Its 60 s mid-level period becomes 15 s, about 20 m of travel, as at sea 450 m."""
+
+SPEED_SCALE = DISTANCE_SCALE / TIME_SCALE
+RATE_SCALE = 1.0 / TIME_SCALE
+ACCELERATION_SCALE = DISTANCE_SCALE / TIME_SCALE**2
+
+
+def metres(paper_m: float) -> float:
+    return paper_m * DISTANCE_SCALE
+
+
+def seconds(paper_s: float) -> float:
+    return paper_s * TIME_SCALE
+
+
+# ---- situation classifier (Paper D §4.2, Table 2)
+
+@dataclass(frozen=True)
+class ClassifierConfig:
+    d_cpa_enter: float = metres(900.0)       # m, Paper D eq. (14), Table 2
+    d_cpa_exit: float = metres(2000.0)       # m, eq. (15), Table 2
+    t_cpa_enter: tuple[float, float] = (seconds(0.0), seconds(270.0))    # s, [lo, hi], eq. (14), Table 2
+    t_cpa_exit: tuple[float, float] = (seconds(-20.0), seconds(290.0))   # s, eq. (15), Table 2
+    t_crit_em_enter: float = seconds(20.0)   # s, eq. (12), Table 2
+    t_crit_em_exit: float = seconds(25.0)    # s, eq. (13), Table 2 (the text's "enter" is a misprint)
+    d_crit: float = metres(400.0)
+    """m, Paper D eq. (11) leaves d_crit without a value. Choice: 400 m at sea, 20 m here, so that an
+    emergency begins about 5 s + 20 m before contact: room for milliAmpere to stop (about 4 s from
+    1.5 m/s at full reverse thrust) or turn away."""
+    theta: tuple[float, float, float] = (math.radians(22.5), math.radians(90.0), math.radians(112.5))
+    """θ1, θ2, θ3, Paper D §4.2.3 (Fig. 5, after Tam & Bucknall 2010)."""
+    eps_speed: float = 1e-3                  # m/s, the ε of eq. (9): below it t_CPA = 0. Choice.
+
+
+# ---- mid-level MPC (Paper D §4.3-4.5, Table 2; Paper B for what D cites)
+
+@dataclass(frozen=True)
+class MidLevelConfig:
+    step_s: float = seconds(10.0)            # h, Table 2
+    steps: int = 36                          # N_p, Table 2: horizon 90 s here, 360 s at sea
+    replan_steps: int = 6                    # Paper D §6.1: 6 steps of each plan run before the next solve
+    k_p: float = 0.02 / DISTANCE_SCALE**2    # Table 2; with σ scaled, K_p H(ρ) is scale-invariant (H(sρ; sσ) = s² H(ρ; σ))
+    sigma: float = metres(1.0)               # m, Huber threshold σ, Table 2
+    k_u_dot: float = 0.3                     # K_U̇, Table 2
+    k_chi_dot: float = 2.5                   # K_χ̇, Table 2
+    a_u_dot: float = 8.0 / ACCELERATION_SCALE**2        # s⁴/m², Paper B eq. (26) a_U̇ (Paper D gives none)
+    b_u_dot: float = 2.5e-4 * ACCELERATION_SCALE**2     # m²/s⁴, Paper B b_U̇
+    a_chi_dot: float = 112.0 / RATE_SCALE**2            # s², Paper B a_χ̇
+    b_chi_dot: float = 1.875e-4 * RATE_SCALE**2         # 1/s², Paper B b_χ̇: 3.1 deg/s characteristic rate here
+    u_dot_max: float = 0.2                   # m/s², normalises q_U̇ (Paper B eq. 26). Choice: milliAmpere's planned acceleration
+    chi_dot_max: float = math.radians(6.0)   # rad/s, normalises q_χ̇ and bounds r. Choice: a brisk turn for milliAmpere
+    k_ho: float = 40.0                       # Table 2
+    alpha_ho: tuple[float, float] = (1.0 / metres(500.0), 1.0 / metres(400.0))  # 1/m, [α_x, α_y], Table 2
+    x0_ho: float = metres(1000.0)            # m, Table 2
+    k_gw: float = 40.0                       # Table 2
+    alpha_gw: tuple[float, float] = (1.0 / metres(400.0), 1.0 / metres(500.0))  # 1/m, [α_x, α_y], Table 2
+    y0_gw: float = metres(-500.0)            # m, Table 2
+    k_so: float = 3.0                        # Table 2
+    k_em: float = 3.0                        # Table 2
+    k_xi: tuple[float, ...] = (0.1, 1.0, 10.0, 100.0, math.inf)  # homotopy, eq. (29), Table 2 (printed "K_s")
+    steady_k_xi: tuple[float, ...] = (math.inf,)
+    """Choice: the homotopy steps when every target's situation is what it was at the last solve. The
+    homotopy is there to let a newly constrained obstacle be passed on its better side (§4.5); a plan
+    warm from the last solution is on that side already, and one step keeps the solve time low."""
+    ellipse_axes: tuple[float, float] = (metres(600.0), metres(225.0))  # m, [x_a, y_a] of a moving obstacle, §6.1
+    ellipse_eps: float = 1e-2                # ε of eq. (4), absent from Paper D. Choice
+    speed_bounds: tuple[float, float] = (0.5, 2.5)
+    """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give). Choice: milliAmpere's 1-2.5 m/s
+    transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
+    max_targets: int = 4
+    """Choice: obstacle slots in the NLP, built once; unused slots are switched off by a parameter."""
+    max_iterations: int = 200                # Choice: Ipopt's limit per homotopy step
+    max_cpu_s: float = 1.0                   # Choice: Ipopt's CPU limit per homotopy step
+    warm_mu_init: float = 1e-6               # Ipopt's initial barrier when warm, as Paper F §IV-B
+    warm_bound_push: float = 1e-9            # Choice: how far Ipopt may push a warm point off its bounds
+
+
+# ---- short-term layer (Paper D §5, BC-MPC after Eriksen & Breivik 2019; none of its numbers are in the thesis)
+
+@dataclass(frozen=True)
+class ShortTermConfig:
+    period_s: float = seconds(5.0)           # Paper D §5
+    horizon_s: float = 30.0                  # Choice: 45 m at 1.5 m/s, twice the emergency range d_crit
+    sample_s: float = 0.5                    # Choice: the candidates' time step
+    course_changes: tuple[float, ...] = tuple(math.radians(d) for d in (-90, -60, -40, -25, -12, 0, 12, 25, 40, 60, 90))
+    """rad, the course branches (BC-MPC's χ̈ samples, with exactly zero among them, Paper D §5). Choice."""
+    speed_factors: tuple[float, ...] = (0.0, 0.5, 1.0, 1.35)
+    """Fractions of the current reference speed (BC-MPC's U̇ samples, 1.0 = keep it). Choice."""
+    turn_rate: float = math.radians(8.0)     # rad/s, how fast a branch turns. Choice, within milliAmpere's ability
+    acceleration: float = 0.3                # m/s², how fast a branch changes speed. Choice
+    max_speed: float = 2.5                   # m/s, as the mid-level's bound
+    domain: tuple[float, float, float, float] = (metres(500.0), metres(150.0), metres(250.0), metres(150.0))
+    """m, the COLREGs-shaped domain about a target in its own frame: [ahead, astern, starboard, port]
+    (BC-MPC's non-symmetric domain, Paper D §5, "a smaller clearance when passing behind"). Choice of
+    numbers: inside the mid-level's ellipse, so the short-term layer acts only when that one is
+    breached; the starboard side larger, so passing the target on its port side is favoured (Rules 14-15)."""
+    w_align: float = 1.0                     # Choice: per metre of mean distance from the mid-level plan
+    w_avoid: float = 400.0                   # Choice: per unit of the deepest domain intrusion (0..1)
+    w_collision: float = 1e5                 # Choice: a candidate that comes within the safety radius
+    w_course: float = 5.0                    # Choice: per rad of course change from the previous choice (anti-chatter)
+    w_speed: float = 5.0                     # Choice: per m/s of speed change from the previous choice
+    w_port: float = 10.0                     # Choice: per rad of port turn while a target is HO, GW or SO (Rules 14, 15, 17(c))
+
+
+SAFETY_RADIUS_M = 10.0
+"""Choice: centre-to-centre distance below which two hulls may touch: half milliAmpere's 5 m plus
+half a 10 m harbour boat, and 2.5 m to spare. The evaluator's collision test and the short-term
+layer's hard penalty."""
+
+REJOIN_TOLERANCE_M = 2.0
+"""Choice: with no target reported and the vessel this near the nominal trajectory, ColavPlanner hands
+back the nominal itself (time-shifted by the delay the encounter cost) instead of planning."""
+
+
+@dataclass(frozen=True)
+class ColavConfig:
+    classifier: ClassifierConfig = ClassifierConfig()
+    mid: MidLevelConfig = MidLevelConfig()
+    short: ShortTermConfig = ShortTermConfig()
+    safety_radius_m: float = SAFETY_RADIUS_M
+    rejoin_tolerance_m: float = REJOIN_TOLERANCE_M

@@ -1,0 +1,166 @@
+"""The mid-level NLP of Paper D eq. (18), built once and re-solved: CasADi SX + Ipopt.
+
+    MidLevelOCP(cfg).solve(params, k_xi, warm) -> MidSolution
+
+Decision vector w (eq. 18): poses η_0..N_p, kinematic velocities x_r = [u_r, r]_0..N_p−1, the Huber
+slacks ω_k, μ_k (eq. 21) and the homotopy slack ξ (eq. 29) of every target slot and step. Target slots
+are parameters: position and velocity now (predicted at constant velocity), whether its ellipse is a
+constraint (SF, OT, HO, GW; not SO or EM: §4.2) and whether its HO or GW potential applies. The
+ocean current of eq. (17b) is left out: the ferry's world has wind, not current, and the DP
+controller under the plan rejects it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from planners.colav.config import MidLevelConfig
+from planners.colav.costs import course_fixed, log_ellipse, q_rate, v_give_way, v_head_on
+
+SLOT = 8
+"""Parameters per target slot: north, east (m), v_N, v_E (m/s), course (rad), constrained, HO, GW (0/1)."""
+
+
+@dataclass(frozen=True)
+class MidParams:
+    """One problem instance: the measured pose, the speed it starts from, the relative reference
+    p̄_d,1..N_p (eq. 16), the target slots and the stand-on weight K_SO |O_SO| + K_EM |O_EM|."""
+
+    eta0: np.ndarray        # (3,)
+    speed0: float           # m/s
+    reference: np.ndarray   # (N_p, 2)
+    slots: np.ndarray       # (max_targets, SLOT)
+    stand_on_weight: float
+
+
+@dataclass(frozen=True)
+class MidSolution:
+    success: bool
+    return_status: str
+    iterations: int
+    eta: np.ndarray         # (N_p + 1, 3)
+    x_r: np.ndarray         # (N_p, 2) u_r, r
+    w: np.ndarray           # the whole decision vector, for warm starts
+    lam_x: np.ndarray       # and its multipliers
+    lam_g: np.ndarray
+    cost: float
+    max_slack: float
+
+
+class MidLevelOCP:
+    def __init__(self, cfg: MidLevelConfig = MidLevelConfig()):
+        self.cfg = cfg
+        N, M, h = cfg.steps, cfg.max_targets, cfg.step_s
+        # ---- decision variables (eq. 18)
+        X = ca.SX.sym("eta", 3, N + 1)
+        U = ca.SX.sym("x_r", 2, N)
+        omega, mu = ca.SX.sym("omega", 2, N), ca.SX.sym("mu", 2, N)
+        xi = ca.SX.sym("xi", M, N)
+        north, east, psi = X[0, :], X[1, :], X[2, :]
+        u_r, r = U[0, :], U[1, :]
+        # ---- parameters
+        eta0, speed0 = ca.SX.sym("eta0", 3), ca.SX.sym("speed0")
+        ref = ca.SX.sym("ref", 2, N)
+        slots = ca.SX.sym("slots", SLOT, M)
+        stand_on, k_xi = ca.SX.sym("stand_on"), ca.SX.sym("k_xi")
+
+        # ---- dynamics: η̇ = R(ψ) x_r (eq. 17b), RK4 multiple shooting
+        def f(eta, x_r):
+            return ca.vertcat(x_r[0] * ca.cos(eta[2]), x_r[0] * ca.sin(eta[2]), x_r[1])
+
+        shooting = [X[:, 0] - eta0]
+        for k in range(N):
+            k1 = f(X[:, k], U[:, k])
+            k2 = f(X[:, k] + h / 2 * k1, U[:, k])
+            k3 = f(X[:, k] + h / 2 * k2, U[:, k])
+            k4 = f(X[:, k] + h * k3, U[:, k])
+            shooting.append(X[:, k + 1] - (X[:, k] + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)))
+
+        # ---- objective (eq. 18): Huber tracking, Rule 8, COLREGs potentials, homotopy slack
+        phi_p = cfg.k_p * (cfg.sigma * ca.sum1(ca.sum2(omega)) + 0.5 * ca.sumsqr(mu))               # eq. (20)
+        u_dot = (u_r - ca.horzcat(speed0, u_r[:-1])) / h                                             # backward difference, choice
+        chi_dot = (psi[1:] - psi[:-1]) / h                                                           # forward difference, choice
+        rates = (cfg.k_u_dot * q_rate(u_dot, cfg.a_u_dot, cfg.b_u_dot, cfg.u_dot_max)
+                 + cfg.k_chi_dot * q_rate(chi_dot, cfg.a_chi_dot, cfg.b_chi_dot, cfg.chi_dot_max))
+        phi_c = ca.sum2(rates)                                                                       # eq. (22)
+        phi_so = stand_on * ca.sum2(rates)                                                           # eqs. (27)-(28)
+        phi_colregs, obstacle_rows = 0, []
+        for i in range(M):
+            n_o, e_o, vn, ve, chi_o, constrained, ho, gw = (slots[j, i] for j in range(SLOT))
+            for k in range(1, N + 1):
+                c_n, c_e = n_o + k * h * vn, e_o + k * h * ve
+                x, y = course_fixed(north[k], east[k], c_n, c_e, chi_o)
+                phi_colregs += cfg.k_ho * ho * v_head_on(x, y, cfg) + cfg.k_gw * gw * v_give_way(x, y, cfg)  # eq. (23)
+                obstacle_rows.append(constrained * log_ellipse(north[k], east[k], c_n, c_e, cfg.ellipse_axes,
+                                                               chi_o, cfg.ellipse_eps) - xi[i, k - 1])      # eqs. (31), (32)
+        phi_xi = k_xi * ca.sum1(ca.sum2(xi))                                                          # eq. (29)
+
+        # ---- constraints: Huber lifting (eq. 21), moving obstacles (eq. 32)
+        error = ca.vertcat(north[1:], east[1:]) - ref
+        huber_rows = [error - omega - mu, -error - omega - mu]
+
+        self._w = ca.veccat(X, U, omega, mu, xi)
+        self._p = ca.veccat(eta0, speed0, ref, slots, stand_on, k_xi)
+        g_eq = ca.veccat(*shooting)
+        g_in = ca.veccat(*huber_rows, *obstacle_rows)
+        self._n_eq, self._n_in = g_eq.numel(), g_in.numel()
+        nlp = {"x": self._w, "p": self._p, "f": phi_p + phi_c + phi_so + phi_colregs + phi_xi, "g": ca.vertcat(g_eq, g_in)}
+        options = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                   "ipopt.max_iter": cfg.max_iterations, "ipopt.max_cpu_time": cfg.max_cpu_s}
+        warm = {"ipopt.warm_start_init_point": "yes", "ipopt.mu_init": cfg.warm_mu_init,
+                "ipopt.warm_start_bound_push": cfg.warm_bound_push, "ipopt.warm_start_mult_bound_push": cfg.warm_bound_push}
+        self._cold = ca.nlpsol("colav_mid_cold", "ipopt", nlp, options)
+        self._warm = ca.nlpsol("colav_mid_warm", "ipopt", nlp, options | warm)
+        # ---- bounds: steady-state velocities (eq. 33), ω ≥ 0 (eq. 21), ξ ≥ 0 (eq. 18)
+        lb = {"X": -np.inf * np.ones((3, N + 1)), "U": np.tile([[cfg.speed_bounds[0]], [-cfg.chi_dot_max]], N),
+              "omega": np.zeros((2, N)), "mu": -np.inf * np.ones((2, N)), "xi": np.zeros((M, N))}
+        ub = {"X": np.inf * np.ones((3, N + 1)), "U": np.tile([[cfg.speed_bounds[1]], [cfg.chi_dot_max]], N),
+              "omega": np.inf * np.ones((2, N)), "mu": np.inf * np.ones((2, N)), "xi": np.inf * np.ones((M, N))}
+        self._lbw = np.concatenate([a.ravel(order="F") for a in lb.values()])
+        self._ubw = np.concatenate([a.ravel(order="F") for a in ub.values()])
+        self._xi_slice = slice(self._w.numel() - M * N, self._w.numel())
+
+    @property
+    def size(self) -> int:
+        return self._w.numel()
+
+    def initial_guess(self, eta: np.ndarray, x_r: np.ndarray, params: MidParams) -> np.ndarray:
+        """w from poses (N_p+1, 3) and velocities (N_p, 2): Huber slacks matched to the tracking error,
+        ξ zero (the first homotopy step lets the constraints be bent)."""
+        N, M = self.cfg.steps, self.cfg.max_targets
+        error = np.abs(eta[1:, :2] - params.reference).T
+        omega = np.maximum(error - self.cfg.sigma, 0.0)
+        return np.concatenate([eta.ravel(), x_r.ravel(), omega.ravel(order="F"),
+                               np.minimum(error, self.cfg.sigma).ravel(order="F"), np.zeros(M * N)])
+
+    def solve(self, params: MidParams, k_xi: float, w0: np.ndarray, warm: MidSolution | None = None) -> MidSolution:
+        """One homotopy step of Paper D §4.5: K_ξ finite weighs the slack, K_ξ = ∞ fixes ξ = 0. With
+        `warm` (the previous step's solution) Ipopt starts from its primal and dual point at a small
+        barrier; w0 is the primal guess otherwise."""
+        N = self.cfg.steps
+        p = np.concatenate([params.eta0, [params.speed0], params.reference.ravel(),
+                            params.slots.ravel(), [params.stand_on_weight, 0.0 if math.isinf(k_xi) else k_xi]])
+        ubw = self._ubw.copy()
+        if math.isinf(k_xi):
+            ubw[self._xi_slice] = 0.0
+        lbg = np.concatenate([np.zeros(self._n_eq), -np.inf * np.ones(self._n_in)])
+        ubg = np.zeros(self._n_eq + self._n_in)
+        args = dict(p=p, lbx=self._lbw, ubx=ubw, lbg=lbg, ubg=ubg)
+        solver = self._cold
+        if warm is None:
+            args["x0"] = np.clip(w0, self._lbw, ubw)
+        else:
+            solver = self._warm
+            args.update(x0=np.clip(warm.w, self._lbw, ubw), lam_x0=warm.lam_x, lam_g0=warm.lam_g)
+        out = solver(**args)
+        stats = solver.stats()
+        w = np.asarray(out["x"]).ravel()
+        eta = w[:3 * (N + 1)].reshape(N + 1, 3)
+        x_r = w[3 * (N + 1):3 * (N + 1) + 2 * N].reshape(N, 2)
+        return MidSolution(bool(stats["success"]), str(stats["return_status"]), int(stats["iter_count"]), eta, x_r, w,
+                           np.asarray(out["lam_x"]).ravel(), np.asarray(out["lam_g"]).ravel(), float(out["f"]),
+                           float(np.max(w[self._xi_slice], initial=0.0)))

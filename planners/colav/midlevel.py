@@ -1,0 +1,126 @@
+"""The mid-level COLAV: one MPC iteration of Paper D §4 (reference §1.3) from the measured state.
+
+    MidLevelMPC(cfg).plan(now, eta, nu, reference, situations, targets) -> PlanResult
+
+Each iteration fills the NLP's target slots from the COLREGs situations (SO and EM dropped from the
+constraints and weighed as a stand-on cost instead, HO and GW given their potentials), then runs the
+homotopy K_ξ = 0.1 ... ∞ (§4.5), the first step warm from the previous iteration's solution shifted
+to now, every later one warm from the step before. A failed iteration keeps the previous plan in use
+(reference §1.3 step 7) and says so in its status. Pure: no clock, no I/O.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from functools import cache
+
+import numpy as np
+
+from planners.colav.config import MidLevelConfig
+from planners.colav.mid_ocp import SLOT, MidLevelOCP, MidParams, MidSolution
+from planners.colav.reference import kinematic_trajectory
+from planners.colav.types import Situation, TargetSituation, TargetTrack
+from planners.types import PlanResult, PlanStatus, Trajectory
+from vessel.angles import wrap_angle
+
+TIMEOUT_STATUSES = {"Maximum_CpuTime_Exceeded", "Maximum_Iterations_Exceeded", "Maximum_WallTime_Exceeded"}
+FAR_M = 1e4
+"""An unused slot's target sits this far away, switched off as well (its rows are multiplied by 0)."""
+
+
+@cache
+def shared_ocp(cfg: MidLevelConfig) -> MidLevelOCP:
+    """One built solver per configuration."""
+    return MidLevelOCP(cfg)
+
+
+def target_slots(situations: tuple[TargetSituation, ...], targets: tuple[TargetTrack, ...],
+                 cfg: MidLevelConfig) -> tuple[np.ndarray, float]:
+    """The NLP's slots and stand-on weight from the situations (Paper D §4.2, eq. 23). With more
+    targets than slots, the nearest take them."""
+    by_id = {t.id: t for t in targets}
+    slots = np.zeros((cfg.max_targets, SLOT))
+    slots[:, 0] = FAR_M
+    stand_on = 0.0
+    ranked = sorted(situations, key=lambda s: s.distance)
+    for s in ranked:
+        if s.situation is Situation.STAND_ON or s.situation is Situation.OVERTAKEN:
+            stand_on += cfg.k_so
+        elif s.situation is Situation.EMERGENCY:
+            stand_on += cfg.k_em
+    constrained = [s for s in ranked if not s.situation.stands_on][:cfg.max_targets]
+    for i, s in enumerate(constrained):
+        t = by_id[s.id]
+        slots[i] = [t.north, t.east, *t.velocity, t.course, 1.0,
+                    float(s.situation is Situation.HEAD_ON), float(s.situation is Situation.GIVE_WAY)]
+    return slots, stand_on
+
+
+class MidLevelMPC:
+    def __init__(self, cfg: MidLevelConfig = MidLevelConfig()):
+        self.cfg = cfg
+        self.ocp = shared_ocp(cfg)
+        self.trajectory: Trajectory | None = None
+        self._solution: MidSolution | None = None
+        self._solved_at = -math.inf
+        self._states: dict[str, Situation] = {}
+
+    @property
+    def offsets(self) -> np.ndarray:
+        """The plan's sample times after now, k h for k = 0..N_p."""
+        return self.cfg.step_s * np.arange(self.cfg.steps + 1)
+
+    def plan(self, now: float, eta, nu, reference: np.ndarray, situations: tuple[TargetSituation, ...],
+             targets: tuple[TargetTrack, ...]) -> PlanResult:
+        """One iteration from the measured pose eta and body velocity nu; reference (N_p, 2) is
+        p̄_d,1..N_p (Paper D eq. 16). The whole homotopy runs when a situation changed since the last
+        solve, only cfg.steady_k_xi otherwise."""
+        eta, nu = np.asarray(eta, float), np.asarray(nu, float)
+        eta0 = self._continuous(now, eta)
+        slots, stand_on = target_slots(situations, targets, self.cfg)
+        params = MidParams(eta0, float(np.hypot(nu[0], nu[1])), np.asarray(reference, float), slots, stand_on)
+        w, previous = self._warm(now, params), None
+        states = {s.id: s.situation for s in situations}
+        steady = self._solution is not None and states == self._states
+        started, cpu, solution = time.perf_counter(), time.process_time(), None
+        for k_xi in self.cfg.steady_k_xi if steady else self.cfg.k_xi:
+            solution = self.ocp.solve(params, k_xi, w, previous)
+            if solution.success:
+                previous = solution
+        # Wall time, and the CPU time that the shared cores' load does not inflate.
+        times = {"mid_s": time.perf_counter() - started, "mid_cpu_s": time.process_time() - cpu}
+        if not solution.success:
+            status = PlanStatus.TIMEOUT if solution.return_status in TIMEOUT_STATUSES else PlanStatus.INFEASIBLE
+            return PlanResult(status, self.trajectory, solution.cost, solve_times=times,
+                              message=f"The mid-level NLP failed ({solution.return_status}); the previous plan stays in use.")
+        self._solution, self._solved_at, self._states = solution, now, states
+        x_r = np.vstack([solution.x_r, solution.x_r[-1]])
+        e = solution.eta
+        self.trajectory = kinematic_trajectory(now + self.offsets, e[:, 0], e[:, 1], e[:, 2], x_r[:, 0], x_r[:, 1])
+        return PlanResult(PlanStatus.EXACT, self.trajectory, solution.cost, solve_times=times)
+
+    def _continuous(self, now: float, eta: np.ndarray) -> np.ndarray:
+        """The measured heading unwrapped next to the plan's, so the warm start holds."""
+        if self.trajectory is None:
+            return eta
+        planned = self.trajectory.sample(now).eta[2]
+        return np.array([eta[0], eta[1], planned + wrap_angle(eta[2] - planned)])
+
+    def _warm(self, now: float, params: MidParams) -> np.ndarray:
+        """The previous solution shifted by the whole steps since it was solved, its last step
+        repeated; with none, a run along the reference at its own pace."""
+        N, h = self.cfg.steps, self.cfg.step_s
+        if self._solution is not None:
+            shift = int(round((now - self._solved_at) / h))
+            if 0 <= shift < N:
+                eta = np.vstack([self._solution.eta[shift:], np.repeat(self._solution.eta[-1:], shift, axis=0)])
+                x_r = np.vstack([self._solution.x_r[shift:], np.repeat(self._solution.x_r[-1:], shift, axis=0)])
+                eta[0] = params.eta0
+                return self.ocp.initial_guess(eta, x_r, params)
+        path = np.vstack([params.eta0[:2], params.reference])
+        step = np.diff(path, axis=0)
+        psi = np.unwrap(np.concatenate([[params.eta0[2]], np.arctan2(step[:, 1], step[:, 0])]))
+        speed = np.clip(np.hypot(*step.T) / h, *self.cfg.speed_bounds)
+        eta = np.column_stack([path, psi])
+        return self.ocp.initial_guess(eta, np.column_stack([speed, np.diff(psi) / h]), params)

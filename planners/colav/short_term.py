@@ -1,0 +1,114 @@
+"""The short-term layer: a finite-candidate search in the manner of BC-MPC (Paper D §5; Eriksen et al.
+2019), which always returns a manoeuvre.
+
+    ShortTermLayer(cfg, safety_radius).choose(now, eta, start, mid, targets, situations) -> Choice
+
+The candidates branch from the reference the controller is tracking now (course, speed: §5's
+continuity), at the vessel's position: every course change of cfg.course_changes (zero among them)
+with every speed of cfg.speed_factors (of the mid-level plan's speed), each turning and changing speed
+at a fixed rate and then holding; plus the mid-level plan itself (§5's extra "desired acceleration"
+sample). Each costs (eq. 37) alignment with the mid-level plan, intrusion into a COLREGs-shaped domain
+about each target it must keep clear of (smaller astern and on the target's port side), a prohibitive
+but graded cost inside the safety radius, a transitional cost against changing the last choice, and a
+cost on port turns while a crossing or head-on target is about (Rules 14, 15, 17(c)). Targets the
+ownship stands on (SO, overtaken) are left out until they turn into an emergency: Rule 17.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from planners.colav.config import ShortTermConfig
+from planners.colav.reference import kinematic_trajectory
+from planners.colav.types import Situation, TargetSituation, TargetTrack
+from planners.types import Trajectory
+from vessel.angles import wrap_angle
+
+PORT_AVERSE = (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.STAND_ON, Situation.EMERGENCY)
+
+
+@dataclass(frozen=True)
+class Choice:
+    trajectory: Trajectory
+    follows_mid: bool        # the mid-level plan won
+    course_change: float     # rad, of the winning branch (0 for the mid-level plan)
+    speed: float             # m/s, the branch's final speed
+    cost: float
+    clearance: float         # m, its least predicted centre distance to a target kept clear of
+
+
+@dataclass(frozen=True)
+class Start:
+    """Where the branches begin: the reference's course and speed now (Paper D §5)."""
+
+    course: float
+    speed: float
+
+
+class ShortTermLayer:
+    def __init__(self, cfg: ShortTermConfig, safety_radius: float):
+        self.cfg, self.safety_radius = cfg, safety_radius
+        self.tau = np.arange(0.0, cfg.horizon_s + cfg.sample_s / 2, cfg.sample_s)
+        self._previous: tuple[float, float] | None = None  # the last branch's final course and speed
+
+    def choose(self, now: float, eta, start: Start, mid: Trajectory, targets: tuple[TargetTrack, ...],
+               situations: tuple[TargetSituation, ...]) -> Choice:
+        cfg, tau = self.cfg, self.tau
+        mid_speed = float(np.hypot(*mid.sample(now).nu[:2]))
+        dchi, speeds = np.meshgrid(cfg.course_changes, np.clip(np.array(cfg.speed_factors) * mid_speed, 0.0, cfg.max_speed))
+        dchi, speeds = dchi.ravel(), speeds.ravel()
+        chi = start.course + np.sign(dchi)[:, None] * np.minimum(cfg.turn_rate * tau, np.abs(dchi)[:, None])
+        gap = (speeds - start.speed)[:, None]
+        U = start.speed + np.sign(gap) * np.minimum(cfg.acceleration * tau, np.abs(gap))
+        step = 0.5 * (U[:, 1:] + U[:, :-1]) * cfg.sample_s
+        heading = 0.5 * (chi[:, 1:] + chi[:, :-1])
+        north = eta[0] + np.concatenate([np.zeros((len(U), 1)), np.cumsum(step * np.cos(heading), axis=1)], axis=1)
+        east = eta[1] + np.concatenate([np.zeros((len(U), 1)), np.cumsum(step * np.sin(heading), axis=1)], axis=1)
+        planned = np.array([mid.sample(now + t).eta[:2] for t in tau])
+        # candidate rows: the branches, then the mid-level plan
+        paths = np.concatenate([np.stack([north, east], axis=2), planned[None]], axis=0)
+        cost = self.cfg.w_align * np.mean(np.linalg.norm(paths - planned[None], axis=2), axis=1)
+        avoid, clearance = self._avoidance(now, paths, targets, situations)
+        cost += avoid
+        final_course = np.concatenate([chi[:, -1], [mid.eta[-1, 2]]])
+        final_speed = np.concatenate([speeds, [mid_speed]])
+        if self._previous is not None:
+            previous_course, previous_speed = self._previous
+            transitional = (cfg.w_course * np.abs(wrap_angle(final_course - previous_course))
+                            + cfg.w_speed * np.abs(final_speed - previous_speed))
+            transitional[-1] = 0.0  # no cost for returning to the plan (§5: "except ... the desired acceleration")
+            cost += transitional
+        if any(s.situation in PORT_AVERSE for s in situations):
+            cost[:-1] += cfg.w_port * np.maximum(-dchi, 0.0)
+        best = int(np.argmin(cost))
+        if best == len(cost) - 1:
+            self._previous = None
+            return Choice(mid, True, 0.0, mid_speed, float(cost[best]), float(clearance[best]))
+        self._previous = (float(final_course[best]), float(final_speed[best]))
+        chi_dot = np.gradient(chi[best], tau)
+        trajectory = kinematic_trajectory(now + tau, north[best], east[best], chi[best], U[best], chi_dot)
+        return Choice(trajectory, False, float(dchi[best]), float(speeds[best]), float(cost[best]), float(clearance[best]))
+
+    def _avoidance(self, now: float, paths: np.ndarray, targets: tuple[TargetTrack, ...],
+                   situations: tuple[TargetSituation, ...]) -> tuple[np.ndarray, np.ndarray]:
+        """Per candidate: the domain and collision costs, and the least centre distance."""
+        cfg = self.cfg
+        ahead, astern, starboard, port = cfg.domain
+        kept_clear = {s.id for s in situations if s.situation not in (Situation.STAND_ON, Situation.OVERTAKEN)}
+        cost = np.zeros(len(paths))
+        clearance = np.full(len(paths), np.inf)
+        for target in targets:
+            if target.id not in kept_clear:
+                continue
+            d = paths - target.predict(self.tau)[None]
+            c, s = np.cos(target.course), np.sin(target.course)
+            x, y = c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]
+            rho = np.hypot(x / np.where(x > 0, ahead, astern), y / np.where(y > 0, starboard, port))
+            cost += cfg.w_avoid * np.max(np.maximum(1.0 - rho, 0.0), axis=1)
+            closest = np.min(np.hypot(x, y), axis=1)
+            clearance = np.minimum(clearance, closest)
+            inside = closest < self.safety_radius
+            cost += np.where(inside, cfg.w_collision * (2.0 - closest / self.safety_radius), 0.0)
+        return cost, clearance
