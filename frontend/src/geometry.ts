@@ -63,6 +63,11 @@ export class LocalFrame {
   }
 }
 
+/** The origin of a NED frame in which the point at `at` has coordinates `ned`. */
+export function originOf(at: LatLon, ned: Ned): LatLon {
+  return new LocalFrame(at).toLatLon({ north: -ned.north, east: -ned.east });
+}
+
 export function distance(a: Ned, b: Ned): number {
   return Math.hypot(b.north - a.north, b.east - a.east);
 }

@@ -12,7 +12,7 @@ import { type ApiClient, type VesselState, createApi, unwrap } from "./api/clien
 import { VesselCommands } from "./api/commands";
 import { TokenStore, askForToken } from "./auth";
 import { MISSION_POLL_MS, VIEW_3D_PORT } from "./config";
-import { type NedPose, degToRad, radToDeg } from "./geometry";
+import { type LatLon, type NedPose, degToRad, originOf, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
 import { FollowControl } from "./map/follow";
 import { LidarLayer } from "./map/lidar";
@@ -51,6 +51,19 @@ async function signIn(tokens: TokenStore, api: ApiClient, dialog: HTMLDialogElem
   }
 }
 
+/** The harbour map the backend runs: its id and its GeoJSON in WGS84. */
+async function loadHarbour(api: ApiClient): Promise<{ id: string; geojson: HarbourGeoJson }> {
+  const [map] = await unwrap(api.GET("/api/v1/maps"));
+  const geojson = await unwrap(api.GET("/api/v1/maps/{map_id}", { params: { path: { map_id: map.id }, query: { frame: "wgs84" } } }));
+  return { id: map.id, geojson: geojson as HarbourGeoJson };
+}
+
+/** The map frame's origin, from the vessel's position given in both NED and WGS84. */
+async function vesselOrigin(api: ApiClient, vessel: string): Promise<LatLon> {
+  const { pose } = await unwrap(api.GET("/api/v1/vessels/{vessel_id}/state", { params: { path: { vessel_id: vessel } } }));
+  return originOf({ lat: pose.lat ?? 0, lon: pose.lon ?? 0 }, pose);
+}
+
 function telemetryUrl(vessel: string, token: string): string {
   const url = new URL("/api/v1/ws/telemetry", location.href);
   url.protocol = location.protocol === "https:" ? "wss:" : "ws:";
@@ -67,14 +80,18 @@ async function main(): Promise<void> {
   $<HTMLAnchorElement>("#view-3d").href = `${location.protocol}//${location.hostname}:${VIEW_3D_PORT}/`;
 
   const [vessel] = await signIn(tokens, api, $<HTMLDialogElement>("#login"));
-  const mapId = (await unwrap(api.GET("/api/v1/maps")))[0].id;
-  const harbour = (await unwrap(api.GET("/api/v1/maps/{map_id}", { params: { path: { map_id: mapId }, query: { frame: "wgs84" } } }))) as HarbourGeoJson;
-  const commands = new VesselCommands(api, vessel, mapId);
+  // Without its map the console still comes up, on an empty chart around the vessel: safe mode
+  // and manual control must never hang on a drawing.
+  const harbour = await loadHarbour(api).catch((error: Error) => {
+    notice.error(`No harbour map: ${error.message} The chart is empty; every control still works.`);
+    return null;
+  });
+  const commands = new VesselCommands(api, vessel, harbour?.id ?? null);
 
   // ---- map
-  const view = new MapView($("#map"), harbour.origin);
-  const berths = berthsOf(harbour, view);
-  view.map.fitBounds(drawHarbour(view, harbour, berths), { padding: [10, 10] });
+  const view = new MapView($("#map"), harbour?.geojson.origin ?? (await vesselOrigin(api, vessel)));
+  const berths = harbour ? berthsOf(harbour.geojson, view) : [];
+  if (harbour) view.map.fitBounds(drawHarbour(view, harbour.geojson, berths), { padding: [10, 10] });
   const plans = new PlanLayer(view);
   const traffic = new TrafficLayer(view);
   const own = new VesselLayer(view);

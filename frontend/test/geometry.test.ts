@@ -7,6 +7,7 @@ import {
   halfPlanePolygon,
   hullOutline,
   legs,
+  originOf,
   routePoses,
   wrapAngle,
 } from "../src/geometry";
@@ -33,6 +34,14 @@ describe("LocalFrame", () => {
     const east = frame.toNed({ lat: 63.44, lon: 10.41 });
     close(east.north, 0);
     close(east.east, 499.086, 0.05);
+  });
+
+  it("finds the origin back from one point known in both frames", () => {
+    const origin = originOf(frame.toLatLon({ north: 240, east: -310 }), { north: 240, east: -310 });
+    // The tangent plane at the point, not at the origin: off by centimetres over 400 m (1e-6 deg of
+    // longitude is 5 cm here), which no screen pixel shows.
+    close(origin.lat, 63.44, 1e-6);
+    close(origin.lon, 10.4, 1e-6);
   });
 
   it("round-trips a harbour-sized offset", () => {

@@ -11,7 +11,8 @@ import type { Mission, Trajectory } from "../messages";
 type Pose = Schemas["Pose"];
 
 export class VesselCommands {
-  constructor(private readonly api: ApiClient, readonly vessel: string, private readonly mapId: string) {}
+  /** `mapId` null: the harbour map could not be read, so nothing can be planned on it. */
+  constructor(private readonly api: ApiClient, readonly vessel: string, private readonly mapId: string | null) {}
 
   /** Create a mission and start it; resolves to its id. */
   async startMission(mission: { kind: "waypoints"; waypoints: Pose[] } | { kind: "crossing"; to_berth: string }): Promise<string> {
@@ -28,7 +29,8 @@ export class VesselCommands {
     return unwrap(this.api.GET("/api/v1/missions/{mission_id}", { params: { path: { mission_id: missionId } } }));
   }
 
-  previewTransit(start: Pose, goal: Pose): Promise<Trajectory> {
+  async previewTransit(start: Pose, goal: Pose): Promise<Trajectory> {
+    if (this.mapId === null) throw new Error("A transit is planned on the harbour map, which did not load.");
     return unwrap(this.api.POST("/api/v1/plans/transit", { body: { map: this.mapId, start, goal } }));
   }
 

@@ -45,15 +45,16 @@ export class PlanPanel {
     this.buttons.clear.onclick = () => route.clear();
     this.buttons.waypoints.onclick = () => run(() => actions.startWaypoints(this.poses()));
     this.buttons.preview.onclick = () => run(async () => {
-      this.previewText.textContent = "planning…";
       const goal = this.previewGoal();
-      if (!goal) return;
-      const plan = await actions.previewTransit(goal).catch((error) => {
+      this.previewText.textContent = "planning…";
+      try {
+        const plan = await actions.previewTransit(goal);
+        this.previewText.textContent =
+          `${formatDuration(plan.duration_s)} · ${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
+      } catch (error) {
         this.previewText.textContent = "";
         throw error;
-      });
-      this.previewText.textContent =
-        `${formatDuration(plan.duration_s)} · ${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
+      }
     });
     this.buttons.crossing.onclick = () => run(() => actions.startCrossing(this.selectedBerth()));
     this.buttons.abort.onclick = () => run(() => actions.abort());
@@ -105,12 +106,14 @@ export class PlanPanel {
   }
 
   /** The preview goes to the route's last waypoint, or to the berth picked when there is no route. */
-  private previewGoal(): NedPose | null {
+  private previewGoal(): NedPose {
     const poses = this.vessel() ? this.poses() : [];
     return poses.length ? poses[poses.length - 1] : this.selectedBerth();
   }
 
   private selectedBerth(): Berth {
-    return this.berths.find((b) => b.id === this.berthSelect.value) ?? this.berths[0];
+    const berth = this.berths.find((b) => b.id === this.berthSelect.value);
+    if (!berth) throw new Error("There is no berth to go to: the harbour map has none, or did not load.");
+    return berth;
   }
 }
