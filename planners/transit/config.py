@@ -54,6 +54,8 @@ HEADING_BIN = math.radians(15.0)          # r_h: not stated in Paper F; the prim
 CLEARANCE_M = 10.0                        # r_c, clearance radius; a map may set its own (`TransitProblem.clearance_m`)
 RASTER_M = 1.0
 """Choice: cell size of the clearance raster that the search's collision checks look up."""
+CHECK_DEADLINE_EVERY = 64
+"""Choice: the search looks at the clock every this many expansions (a few milliseconds)."""
 TURN_RATE = math.radians(2.5)
 """Choice: yaw rate (rad/s, half of r_ub) of the warm start's turns on the spot at the start and goal."""
 NONHOLONOMIC_HALF_WIDTH_M = 100.0
@@ -62,6 +64,12 @@ PRIMITIVE_STEP_S = 1.0
 """Choice: shooting interval of the primitive OCPs (Paper F does not say; h* of stage 2)."""
 
 # ---- stage 2 (Paper F §IV)
+RAMP_S = 20.0
+"""Choice: the warm start's speed ramps from and to rest over this long (about m11 U_nom / 200 N)."""
+SMOOTH_ABS_EPS = 1e-3
+"""Choice: |a| ~ sqrt(a² + ε²) in the planning model's damping and wind load (planners.transit.model)."""
+WIND_NUDGE_MS = (1e-6, 0.0)
+"""Choice: added to the planned-for wind so that the relative wind at rest in calm air is not exactly zero."""
 MAX_HALF_PLANES = 12                      # m_k <= 12, Paper F §IV-A
 STEP_S = 1.0                              # h*, Paper F §IV-B; N = floor(t_f*/h*) + 1
 COLLOCATION_DEGREE = 3                    # Legendre points per interval, Paper F §IV-B
@@ -81,4 +89,6 @@ OUTPUT_STEP_S = 0.5
 # ---- Paper C baseline (thesis lines 1473-1863, Table 2)
 PAPER_C_ACCEPTANCE_M = 10.0               # R_acc, radius of acceptance of the circular-arc connection
 PAPER_C_RK4_STEPS = 1                     # K_ocp, RK4 steps per shooting interval
+ARC_SAMPLE_M = 0.5
+"""Choice: spacing of the dense polyline the Paper C path's arc-length parametrisation is read from."""
 

@@ -6,7 +6,7 @@
 Built from the same functions and parameters as the simulator, through an `Ops` whose abs is
 sqrt(a² + ε²): the damping's |u|, |v|, |r| and the wind load's |γ| have kinks at zero, where a plan's
 sway and yaw rate sit most of the time, and Ipopt cycles on a kink instead of converging. ε = 1e-3
-(m/s, rad/s, rad) moves the model by less than the identification's own error. The wind load's angle
+(SMOOTH_ABS_EPS, in m/s, rad/s, rad) moves the model by less than the identification's own error. The wind load's angle
 of attack is atan2 of the relative wind, whose gradient is 0/0 when the vessel rests in calm air, as
 at every plan's start and goal; a wind of WIND_NUDGE_MS keeps it off zero without changing the loads.
 """
@@ -17,17 +17,15 @@ import dataclasses
 
 import casadi as ca
 
-from planners.transit.config import BOUNDS
+from planners.transit.config import BOUNDS, SMOOTH_ABS_EPS, WIND_NUDGE_MS
 from vessel.kinetics import state_dot
 from vessel.ops import CASADI
 
-SMOOTH_ABS_EPS = 1e-3    # choice, see above
-WIND_NUDGE_MS = ca.DM([1e-6, 0.0])  # choice, see above
 SMOOTH = dataclasses.replace(CASADI, abs=lambda a: ca.sqrt(a**2 + SMOOTH_ABS_EPS**2))
 
 
 def planning_dynamics(x, tau, wind_ne):
-    return state_dot(x, tau, wind_ne + WIND_NUDGE_MS, ops=SMOOTH)
+    return state_dot(x, tau, wind_ne + ca.DM(WIND_NUDGE_MS), ops=SMOOTH)
 
 
 def bound_velocity_and_force(opti: ca.Opti, points, T) -> None:

@@ -17,12 +17,11 @@ import math
 import numpy as np
 
 from planners.transit.clearance import ClearanceRaster
-from planners.transit.config import BOUNDS, PAPER_C_ACCEPTANCE_M, PRIMITIVE_STEP_S
+from planners.transit.config import ARC_SAMPLE_M, BOUNDS, PAPER_C_ACCEPTANCE_M, PRIMITIVE_STEP_S
 from planners.transit.heuristics import SIXTEEN, holonomic_table
 from planners.transit.search import turn_at_rest
 from vessel.kinetics import damping
 
-ARC_SAMPLE_M = 0.5  # choice: spacing of the dense polyline the arc-length parametrisation is read from
 
 
 def paper_c_guess(start: np.ndarray, goal: np.ndarray, raster: ClearanceRaster):

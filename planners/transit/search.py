@@ -23,13 +23,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from planners.transit.clearance import ClearanceRaster
-from planners.transit.config import GRID_M, HEADING_BIN, TURN_RATE
+from planners.transit.config import CHECK_DEADLINE_EVERY, GRID_M, HEADING_BIN, TURN_RATE
 from planners.transit.cost import water_work, wind_work
 from planners.transit.heuristics import HEADINGS, holonomic_table, nonholonomic_table
 from planners.transit.primitives import load_primitives
 from vessel.angles import wrap_angle
 
-CHECK_DEADLINE_EVERY = 64  # expansions
 
 
 @dataclass(frozen=True)

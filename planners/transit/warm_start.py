@@ -13,11 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from planners.transit.config import RAMP_S
 from vessel.kinetics import damping
 from vessel.params import PARAMS
 
-RAMP_S = 20.0
-"""Choice: about m11 U_nom / 200 N, a gentle start for milliAmpere's 2.4 t."""
 
 
 def ramped(t: np.ndarray, x: np.ndarray, tau: np.ndarray, moving: tuple[float, float]):
