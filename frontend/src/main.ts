@@ -168,7 +168,7 @@ async function main(): Promise<void> {
     mission: showMission,
     plan: (plan) => plans.showActive(plan.points),
     lidar: (scan) => lidar.show(scan.points),
-    traffic: (message) => traffic.show(message.vessels),
+    traffic: (message) => traffic.show(message.targets),
     convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),
   }, (link) => status.showLink(link)).open();
 

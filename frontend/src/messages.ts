@@ -1,9 +1,9 @@
 /**
  * Messages of the telemetry WebSocket (CONTRACT.md "WebSocket"): JSON `{"type", "t", ...}`.
- * Bodies are the REST schemas where one exists (state, mission, plan, traffic, convex set), typed
- * from the generated schema. CONTRACT.md names `lidar` and `traffic` without their fields; their
- * envelopes below are the console's reading, SI and NED as the contract's units say, declared only
- * here. Unknown types are ignored, so the backend can add types before the console knows them.
+ * Bodies are the REST schemas where one exists (state, mission, plan, traffic targets, convex set),
+ * typed from the generated schema; `lidar` carries `points: [[north, east]...]` and `traffic` its
+ * `targets`, as backend/services.py sends them. Unknown types are ignored, so the backend can add
+ * types before the console knows them.
  */
 
 import type { Schemas, VesselState } from "./api/client";
@@ -30,7 +30,7 @@ export interface MessageBodies {
   plan: Trajectory;
   mission: Mission;
   lidar: { t: number; points: NedPair[] };
-  traffic: { t: number; vessels: TrafficVessel[] };
+  traffic: { t: number; targets: TrafficVessel[] };
   convex_set: ConvexSet & { t: number };
   event: EventMessage;
 }
