@@ -74,6 +74,12 @@ class View3D:
     def _draw_harbour(self) -> None:
         water = self.harbour.boundary
         n0, e0, n1, e1 = water.bounds
+        # Look down on the whole map from the south, high enough to see it all at once.
+        centre = ((e0 + e1) / 2, (n0 + n1) / 2, 0.0)
+        span = max(n1 - n0, e1 - e0)
+        self.server.initial_camera.look_at = centre
+        self.server.initial_camera.position = (centre[0], centre[1] - 0.6 * span, 0.7 * span)
+        self.server.initial_camera.up = (0.0, 0.0, 1.0)
         self.server.scene.add_box("/harbour/water", color=WATER_COLOR, dimensions=(e1 - e0, n1 - n0, 0.05),
                                   position=((e0 + e1) / 2, (n0 + n1) / 2, -0.05))
         land = self.harbour.land.intersection(water)

@@ -64,6 +64,44 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/maps": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Get Maps */
+        get: operations["get_maps_api_v1_maps_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/maps/{map_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Map
+         * @description GeoJSON FeatureCollection; features carry `properties.kind` (land, berth, boundary), berths
+         *     their `id`, `name` and `heading_deg`; `origin` is the NED frame's {lat, lon}.
+         */
+        get: operations["get_map_api_v1_maps__map_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/missions": {
         parameters: {
             query?: never;
@@ -71,7 +109,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** List Missions */
+        /**
+         * List Missions
+         * @description This run's missions, then those kept from earlier runs of the backend.
+         */
         get: operations["list_missions_api_v1_missions_get"];
         put?: never;
         /**
@@ -116,6 +157,26 @@ export interface paths {
          * @description The mission fails with 'Aborted by the operator.'; the vessel stops and holds position (idle).
          */
         post: operations["abort_mission_api_v1_missions__mission_id__abort_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/missions/{mission_id}/recording": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Recording
+         * @description The mission's bus traffic as MCAP (JSON messages with JSON schemas), for replay or Foxglove.
+         */
+        get: operations["get_recording_api_v1_missions__mission_id__recording_get"];
+        put?: never;
+        post?: never;
         delete?: never;
         options?: never;
         head?: never;
@@ -581,6 +642,15 @@ export interface components {
             sway_n: number;
             /** Yaw Nm */
             yaw_nm: number;
+        };
+        /** MapSummaryPublic */
+        MapSummaryPublic: {
+            /** Description */
+            description: string;
+            /** Id */
+            id: string;
+            /** Name */
+            name: string;
         };
         /** MissionCreate */
         MissionCreate: {
@@ -1072,6 +1142,68 @@ export interface operations {
             };
         };
     };
+    get_maps_api_v1_maps_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MapSummaryPublic"][];
+                };
+            };
+        };
+    };
+    get_map_api_v1_maps__map_id__get: {
+        parameters: {
+            query?: {
+                frame?: "ned" | "wgs84";
+            };
+            header?: never;
+            path: {
+                map_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": {
+                        [key: string]: unknown;
+                    };
+                };
+            };
+            /** @description Unknown map */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     list_missions_api_v1_missions_get: {
         parameters: {
             query?: never;
@@ -1197,6 +1329,44 @@ export interface operations {
             };
             /** @description Already ended */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    get_recording_api_v1_missions__mission_id__recording_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                mission_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The MCAP file */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/octet-stream": unknown;
+                };
+            };
+            /** @description Unknown mission */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };
