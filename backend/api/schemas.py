@@ -18,7 +18,8 @@ class Schema(BaseModel):
 
 def heading_deg_from(psi: float) -> float:
     """A heading in [0, 360) degrees from radians."""
-    return math.degrees(psi) % 360.0
+    degrees = math.degrees(psi) % 360.0
+    return 0.0 if degrees == 360.0 else degrees  # a tiny negative angle rounds up to 360.0 in floating point
 
 
 class Pose(Schema):
