@@ -146,8 +146,9 @@ class TransitOCP:
         except RuntimeError:
             value = opti.debug.value
             stop = opti.stats().get("return_status")
-            outcome = "timeout" if stop in ("User_Requested_Stop", "Maximum_CpuTime_Exceeded",
-                                            "Maximum_WallTime_Exceeded") else "failed"
+            # PlanStatus.TIMEOUT: "the deadline or iteration limit came first"
+            outcome = "timeout" if stop in ("User_Requested_Stop", "Maximum_Iterations_Exceeded",
+                                            "Maximum_CpuTime_Exceeded", "Maximum_WallTime_Exceeded") else "failed"
         solve_s = time.perf_counter() - started
         return OCPOutput(outcome, float(value(self.tf)), np.atleast_2d(value(self.X)), np.atleast_2d(value(self.U)),
                          tuple(collocation_states(self.d, np.atleast_2d(value(self.d.Xc)))) if self.d.Xc is not None else (),
