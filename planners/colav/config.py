@@ -46,10 +46,11 @@ class ClassifierConfig:
     t_cpa_exit: tuple[float, float] = (seconds(-20.0), seconds(290.0))   # s, eq. (15), Table 2
     t_crit_em_enter: float = seconds(20.0)   # s, eq. (12), Table 2
     t_crit_em_exit: float = seconds(25.0)    # s, eq. (13), Table 2 (the text's "enter" is a misprint)
-    d_crit: float = metres(400.0)
-    """m, Paper D eq. (11) leaves d_crit without a value. Choice: 400 m at sea, 20 m here, so that an
-    emergency begins about 5 s + 20 m before contact: room for milliAmpere to stop (about 4 s from
-    1.5 m/s at full reverse thrust) or turn away."""
+    d_crit: float = metres(600.0)
+    """m, Paper D eq. (11) leaves d_crit without a value. Choice: the mid-level ellipse's semi-major
+    axis x_a, 600 m at sea and 30 m here: an emergency begins when a target would come that close
+    within t_crit^EM (5 s), room for milliAmpere to stop (about 4 s from 1.5 m/s) or turn away. 20 m
+    left a target overtaking at 1 m/s closing speed passing 10.2 m off (tests/planners/colav)."""
     theta: tuple[float, float, float] = (math.radians(22.5), math.radians(90.0), math.radians(112.5))
     """θ1, θ2, θ3, Paper D §4.2.3 (Fig. 5, after Tam & Bucknall 2010)."""
     eps_speed: float = 1e-3                  # m/s, the ε of eq. (9): below it t_CPA = 0. Choice.

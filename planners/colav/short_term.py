@@ -67,29 +67,29 @@ class ShortTermLayer:
         north = eta[0] + np.concatenate([np.zeros((len(U), 1)), np.cumsum(step * np.cos(heading), axis=1)], axis=1)
         east = eta[1] + np.concatenate([np.zeros((len(U), 1)), np.cumsum(step * np.sin(heading), axis=1)], axis=1)
         planned = np.array([mid.sample(now + t).eta[:2] for t in tau])
-        # candidate rows: the branches, then the mid-level plan
-        paths = np.concatenate([np.stack([north, east], axis=2), planned[None]], axis=0)
+        # candidate rows: the mid-level plan first (it wins a tie), then the branches
+        paths = np.concatenate([planned[None], np.stack([north, east], axis=2)], axis=0)
         cost = self.cfg.w_align * np.mean(np.linalg.norm(paths - planned[None], axis=2), axis=1)
         avoid, clearance = self._avoidance(now, paths, targets, situations)
         cost += avoid
-        final_course = np.concatenate([chi[:, -1], [mid.eta[-1, 2]]])
-        final_speed = np.concatenate([speeds, [mid_speed]])
+        final_course = np.concatenate([[mid.eta[-1, 2]], chi[:, -1]])
+        final_speed = np.concatenate([[mid_speed], speeds])
         if self._previous is not None:
             previous_course, previous_speed = self._previous
             transitional = (cfg.w_course * np.abs(wrap_angle(final_course - previous_course))
                             + cfg.w_speed * np.abs(final_speed - previous_speed))
-            transitional[-1] = 0.0  # no cost for returning to the plan (§5: "except ... the desired acceleration")
+            transitional[0] = 0.0  # no cost for returning to the plan (§5: "except ... the desired acceleration")
             cost += transitional
         if any(s.situation in PORT_AVERSE for s in situations):
-            cost[:-1] += cfg.w_port * np.maximum(-dchi, 0.0)
+            cost[1:] += cfg.w_port * np.maximum(-dchi, 0.0)
         best = int(np.argmin(cost))
-        if best == len(cost) - 1:
+        if best == 0:
             self._previous = None
-            return Choice(mid, True, 0.0, mid_speed, float(cost[best]), float(clearance[best]))
+            return Choice(mid, True, 0.0, mid_speed, float(cost[0]), float(clearance[0]))
         self._previous = (float(final_course[best]), float(final_speed[best]))
-        chi_dot = np.gradient(chi[best], tau)
-        trajectory = kinematic_trajectory(now + tau, north[best], east[best], chi[best], U[best], chi_dot)
-        return Choice(trajectory, False, float(dchi[best]), float(speeds[best]), float(cost[best]), float(clearance[best]))
+        b = best - 1
+        trajectory = kinematic_trajectory(now + tau, north[b], east[b], chi[b], U[b], np.gradient(chi[b], tau))
+        return Choice(trajectory, False, float(dchi[b]), float(speeds[b]), float(cost[best]), float(clearance[best]))
 
     def _avoidance(self, now: float, paths: np.ndarray, targets: tuple[TargetTrack, ...],
                    situations: tuple[TargetSituation, ...]) -> tuple[np.ndarray, np.ndarray]:

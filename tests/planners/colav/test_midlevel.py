@@ -1,0 +1,93 @@
+"""The mid-level MPC (Paper D §4): slots from situations, homotopy, warm start, a failed solve keeps the plan."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from planners.colav.config import MidLevelConfig
+from planners.colav.midlevel import MidLevelMPC, target_slots
+from planners.colav.reference import kinematic_trajectory, relative_reference
+from planners.colav.situation import SituationTracker
+from planners.colav.types import Encounter, Situation, TargetSituation, TargetTrack
+from planners.types import PlanStatus
+
+ETA, NU = np.zeros(3), np.array([1.5, 0.0, 0.0])
+HEAD_ON = TargetTrack("ho", 120.0, 1.0, math.pi, 1.5)
+
+
+@pytest.fixture(scope="module")
+def nominal():
+    t = np.arange(0.0, 300.0, 1.0)
+    return kinematic_trajectory(t, 1.5 * t, 0 * t, 0 * t, 0 * t + 1.5, 0 * t)
+
+
+def _situation(tid: str, situation: Situation, distance: float = 50.0) -> TargetSituation:
+    return TargetSituation(tid, situation, situation, Encounter(20.0, 0.0, math.inf), distance)
+
+
+def test_stand_on_and_emergency_targets_leave_the_constraints_for_a_stand_on_cost():
+    cfg = MidLevelConfig()
+    targets = tuple(TargetTrack(i, 50.0, 0.0, 0.0, 1.0) for i in ("so", "em", "ho", "gw", "ot"))
+    situations = (_situation("so", Situation.STAND_ON), _situation("em", Situation.EMERGENCY),
+                  _situation("ho", Situation.HEAD_ON, 30.0), _situation("gw", Situation.GIVE_WAY, 40.0),
+                  _situation("ot", Situation.OVERTAKING, 60.0))
+    slots, stand_on = target_slots(situations, targets, cfg)
+    assert stand_on == cfg.k_so + cfg.k_em
+    # nearest first: HO, GW, OT constrained; HO and GW with their potentials; the last slot unused
+    assert slots[:, 5].tolist() == [1.0, 1.0, 1.0, 0.0]
+    assert slots[:, 6].tolist() == [1.0, 0.0, 0.0, 0.0] and slots[:, 7].tolist() == [0.0, 1.0, 0.0, 0.0]
+
+
+def _plan(mpc: MidLevelMPC, nominal, target: TargetTrack, now: float = 0.0, eta=ETA):
+    situations = SituationTracker().update(eta, NU, (target,))
+    reference = relative_reference(nominal, float(eta[0]) / 1.5, mpc.offsets[1:])
+    return mpc.plan(now, eta, NU, reference, situations, (target,)), situations
+
+
+def test_head_on_plan_keeps_outside_the_ellipse_and_passes_to_starboard(nominal):
+    mpc = MidLevelMPC()
+    result, situations = _plan(mpc, nominal, HEAD_ON)
+    assert situations[0].situation is Situation.HEAD_ON
+    assert result.status is PlanStatus.EXACT
+    eta = result.trajectory.eta
+    centres = HEAD_ON.predict(result.trajectory.t)
+    x_a, y_a = mpc.cfg.ellipse_axes
+    d = eta[:, :2] - centres  # the target heads south: its frame is the NED one turned by pi
+    assert np.all((d[:, 0] / x_a) ** 2 + (d[:, 1] / y_a) ** 2 >= 1.0 - 1e-6)
+    passing = np.argmin(np.abs(d[:, 0]))
+    assert eta[passing, 1] > y_a  # east of the target: starboard to starboard is not chosen (Rule 14)
+    u = result.trajectory.nu[:, 0]
+    assert np.all((u >= mpc.cfg.speed_bounds[0] - 1e-6) & (u <= mpc.cfg.speed_bounds[1] + 1e-6))
+
+
+def test_a_changed_situation_runs_the_whole_homotopy_and_a_steady_one_only_its_last_step(nominal, monkeypatch):
+    mpc = MidLevelMPC()
+    steps = []
+    solve = mpc.ocp.solve
+    monkeypatch.setattr(mpc.ocp, "solve", lambda params, k_xi, w0, warm=None: steps.append(k_xi) or solve(params, k_xi, w0, warm))
+    _plan(mpc, nominal, HEAD_ON)
+    assert steps == list(mpc.cfg.k_xi) and len(steps) == 5 and math.isinf(steps[-1])  # Table 2, ending at ξ = 0
+    steps.clear()
+    _plan(mpc, nominal, replace(HEAD_ON, north=HEAD_ON.north - 7.5), now=5.0, eta=np.array([7.5, 0.0, 0.0]))
+    assert steps == list(mpc.cfg.steady_k_xi)
+
+
+def test_the_final_homotopy_step_has_no_slack(nominal):
+    mpc = MidLevelMPC()
+    _plan(mpc, nominal, HEAD_ON)
+    assert mpc._solution.max_slack == 0.0
+
+
+def test_a_failed_solve_keeps_the_previous_plan(nominal):
+    mpc = MidLevelMPC()
+    first, _ = _plan(mpc, nominal, HEAD_ON)
+    mpc.ocp = type(mpc.ocp)(replace(mpc.cfg, max_iterations=1))  # cannot converge in one iteration
+    failed, _ = _plan(mpc, nominal, replace(HEAD_ON, course=math.pi - 0.3), now=5.0)
+    assert failed.status in (PlanStatus.TIMEOUT, PlanStatus.INFEASIBLE)
+    assert not failed
+    assert failed.trajectory is first.trajectory and mpc.trajectory is first.trajectory
+    assert "previous plan stays in use" in failed.message

@@ -1,0 +1,49 @@
+"""Issue 10's parametric scenario suite in closed loop (ColavPlanner over the DP controller, allocation
+and the simulator plant at 10 Hz; targets from sim.traffic that never give way unless scripted to),
+judged by the COLREGs evaluator. Pictures in /tmp/colav_<scenario>.png."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from planners.colav import ColavConfig, Situation
+from tests.utils.colav import SUITE, run
+from tests.utils.colav_drawing import draw_encounter
+from tests.utils.colreg_checks import evaluate
+
+HO, GW, SO, OT, OTN, EM = (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.STAND_ON, Situation.OVERTAKING,
+                           Situation.OVERTAKEN, Situation.EMERGENCY)
+EXPECTED = {
+    "head-on": {"ho": [HO]},
+    "crossing from starboard (give way)": {"gw": [GW]},
+    "crossing from port (stand on)": {"so": [SO, EM]},          # it does not give way: Rule 17's emergency
+    "overtaking": {"ot": [OT]},
+    "being overtaken": {"otn": [OTN, EM]},
+    "Imazu-style head-on + crossing from starboard": {"ho": [HO], "gw": [GW]},
+    "Imazu-style head-on + give way + stand on (Paper D S2)": {"ho": [HO], "gw": [GW], "so": [SO]},
+}
+CHECKS = {
+    "head-on": {"no collision", "turns to starboard", "passes port to port", "readily observable"},
+    "crossing from starboard (give way)": {"no collision", "turns to starboard", "passes astern", "readily observable"},
+    "crossing from port (stand on)": {"no collision", "stands on", "readily observable"},
+    "overtaking": {"no collision"},
+    "being overtaken": {"no collision", "stands on", "readily observable"},
+}
+
+
+@pytest.mark.parametrize("scenario", SUITE, ids=[s.name for s in SUITE])
+def test_scenario_is_collision_free_and_colregs_compliant(scenario):
+    cfg = ColavConfig()
+    result = run(scenario, cfg)
+    draw_encounter(result, f"/tmp/colav_{scenario.name.split(' (')[0].replace(' ', '_').replace('+', 'and')}.png", cfg)
+    evaluation = evaluate(result, cfg)
+    for verdict in evaluation.verdicts:
+        print(verdict)
+    print(f"time lost {evaluation.time_lost_s:.1f} s; mid-level CPU p50 {np.median(result.mid_cpu_s):.3f} s")
+    detected = {tid: [s for s in roles if s is not Situation.SAFE] for tid, roles in evaluation.roles.items()}
+    assert detected == EXPECTED[scenario.name]
+    assert evaluation.min_distance > cfg.safety_radius_m
+    assert CHECKS.get(scenario.name, set()) <= {v.check for v in evaluation.verdicts}
+    assert evaluation.passed, evaluation.failures()
+    assert all(np.isfinite(result.mid_solve_s)) and len(result.mid_solve_s) >= scenario.duration_s / 15.0

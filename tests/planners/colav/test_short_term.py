@@ -1,0 +1,71 @@
+"""The short-term layer (Paper D §5's role): follows the mid-level plan when it is safe, branches away
+from an emergency, ignores what it stands on, and always returns a manoeuvre."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from planners.colav.config import SAFETY_RADIUS_M, ShortTermConfig
+from planners.colav.reference import kinematic_trajectory
+from planners.colav.short_term import ShortTermLayer, Start
+from planners.colav.types import Encounter, Situation, TargetSituation, TargetTrack
+
+ETA = np.zeros(3)
+START = Start(course=0.0, speed=1.5)
+
+
+@pytest.fixture(scope="module")
+def straight():
+    t = np.arange(0.0, 120.0, 1.0)
+    return kinematic_trajectory(t, 1.5 * t, 0 * t, 0 * t, 0 * t + 1.5, 0 * t)
+
+
+def _layer() -> ShortTermLayer:
+    return ShortTermLayer(ShortTermConfig(), SAFETY_RADIUS_M)
+
+
+def _as(target: TargetTrack, situation: Situation) -> tuple[TargetSituation, ...]:
+    return (TargetSituation(target.id, situation, situation, Encounter(5.0, 0.0, 1.0), 20.0),)
+
+
+def test_follows_the_mid_level_plan_when_nothing_is_near(straight):
+    far = TargetTrack("far", 500.0, 300.0, math.pi, 1.0)
+    choice = _layer().choose(0.0, ETA, START, straight, (far,), _as(far, Situation.SAFE))
+    assert choice.follows_mid and choice.trajectory is straight
+
+
+def test_branches_away_from_an_emergency_ahead(straight):
+    head_on = TargetTrack("em", 45.0, 0.0, math.pi, 1.5)  # 15 s to contact
+    choice = _layer().choose(0.0, ETA, START, straight, (head_on,), _as(head_on, Situation.EMERGENCY))
+    assert not choice.follows_mid
+    assert choice.clearance > SAFETY_RADIUS_M
+    assert choice.course_change > 0.0  # to starboard: the domain is larger on the target's starboard side
+    assert choice.trajectory.t[0] == 0.0 and np.allclose(choice.trajectory.eta[0, :2], ETA[:2])
+
+
+def test_a_stand_on_target_is_left_alone_until_it_is_an_emergency(straight):
+    crossing = TargetTrack("so", 15.0, -15.0, math.pi / 2, 1.5)  # from port, meeting in 10 s
+    assert _layer().choose(0.0, ETA, START, straight, (crossing,), _as(crossing, Situation.STAND_ON)).follows_mid
+    assert not _layer().choose(0.0, ETA, START, straight, (crossing,), _as(crossing, Situation.EMERGENCY)).follows_mid
+
+
+def test_always_returns_a_manoeuvre_even_when_every_one_comes_too_close(straight):
+    on_top = TargetTrack("em", 2.0, 0.0, math.pi, 2.5)
+    choice = _layer().choose(0.0, ETA, START, straight, (on_top,), _as(on_top, Situation.EMERGENCY))
+    assert choice.clearance < SAFETY_RADIUS_M
+    assert len(choice.trajectory.t) > 1 and np.all(np.isfinite(choice.trajectory.eta))
+
+
+def test_the_transitional_cost_keeps_the_last_branch(straight):
+    layer, target = _layer(), TargetTrack("em", 45.0, 0.0, math.pi, 1.5)
+    first = layer.choose(0.0, ETA, START, straight, (target,), _as(target, Situation.EMERGENCY))
+    point = first.trajectory.sample(1.25)
+    moved = TargetTrack("em", 45.0 - 1.5 * 1.25, 0.0, math.pi, 1.5)
+    second = layer.choose(1.25, point.eta, Start(point.eta[2], float(point.nu[0])), straight, (moved,),
+                          _as(moved, Situation.EMERGENCY))
+    assert not first.follows_mid and not second.follows_mid
+    # the same final course: the branch carries on, it is not swapped for a near-equal one
+    assert point.eta[2] + second.course_change == pytest.approx(START.course + first.course_change, abs=math.radians(15))
