@@ -33,8 +33,9 @@ LOCKSTEP_LATENCY_S = {"transit": 5.0, "docking": 0.1}
 for (the clock waits if it is not ready), so accelerated runs are deterministic. Transit: issue 5's
 goal per harbour leg; docking: one control period."""
 
-TRANSIT_DEADLINE_S = 30.0
-"""Choice: wall seconds the transit planner is given (Paper F took 31 s; issue 5 asks <= 5 s)."""
+TRANSIT_DEADLINE_S = 60.0
+"""Choice: wall seconds the transit planner is given: about twice Paper F's 31 s (issue 5 aims at
+<= 5 s per Brattøra leg; on a loaded 2-core machine a leg has taken close to a minute)."""
 
 DOCKING_DEADLINE_S = 10.0
 """Choice: wall seconds one docking replan may take before it counts as a timeout (the planner's

@@ -72,11 +72,11 @@ def _joins_transit(legs: tuple[Leg, ...]) -> bool:
 def mission_states(legs: tuple[Leg, ...]) -> list:
     after = [leg.state for leg in legs[1:]] + ["finished"]
     phase = ["ready"]
-    for leg, next_state in zip(legs, after):
+    for k, (leg, next_state) in enumerate(zip(legs, after)):
         phase.append({"name": leg.state, **DOCKING, "remap": {"done": next_state}}
                      if leg.kind in DOCKING_KINDS else leg.state)
-    if _joins_transit(legs):
-        phase.append({"name": "connect", **DOCKING, "remap": {"done": legs[1].state}})
+        if k == 0 and _joins_transit(legs):
+            phase.append({"name": "connect", **DOCKING, "remap": {"done": next_state}})
     phase.append("finished")
     plans = [leg.plan_state for leg in legs if leg.kind is LegKind.TRANSIT]
     return [

@@ -161,7 +161,7 @@ class DockingPhase(Phase):
         return None
 
     def _enter(self, ctx: Context) -> None:
-        self.session = ctx.planners.docking(self.goal)
+        self.session = None  # built by the first replan, on the worker: building a solver takes seconds
         self.guard = AtRest(self.goal, self.tolerance)
         self.hold = Setpoint.hold(ctx.eta)
         self.trajectory: Trajectory | None = None
@@ -171,9 +171,14 @@ class DockingPhase(Phase):
         self._replan(ctx)
 
     def _replan(self, ctx: Context) -> None:
-        session, now, eta, nu, points = self.session, ctx.now, ctx.eta, ctx.nu, ctx.obstacle_points
-        self.job = ctx.worker.submit("docking", lambda: session.replan(now, eta, nu, points), now,
-                                     config.DOCKING_DEADLINE_S)
+        make, goal, now, eta, nu, points = ctx.planners.docking, self.goal, ctx.now, ctx.eta, ctx.nu, ctx.obstacle_points
+
+        def replan() -> PlanResult:
+            if self.session is None:
+                self.session = make(goal)
+            return self.session.replan(now, eta, nu, points)
+
+        self.job = ctx.worker.submit("docking", replan, now, config.DOCKING_DEADLINE_S)
 
     def pause(self, paused_s: float) -> None:
         super().pause(paused_s)
@@ -184,7 +189,7 @@ class DockingPhase(Phase):
         step = self._take(result) if result is not None else Step()
         if step.trigger in ("fail", "blocked"):
             return step
-        if self.job is None and (self.stale or self.session.due(ctx.now)):
+        if self.job is None and (self.stale or self.session is None or self.session.due(ctx.now)):
             if self.stale:
                 self.hold = Setpoint.hold(ctx.eta)
             self._replan(ctx)

@@ -50,7 +50,8 @@ class Lockstep:
         self.timeout_s = timeout_s
         self._next_due: dict[str, float] = {}
         self._heard: dict[str, float] = {}
-        """Wall time of each participant's last ack: one that re-acks while it works is not silent."""
+        """Wall time of each participant's last ack: one that re-acks while it works is not silent, and
+        silence counts only from when the clock reached the instant (another may have held it)."""
         self._cond = threading.Condition()
 
     def ack(self, ack: ClockAck) -> None:
@@ -74,10 +75,11 @@ class Lockstep:
         if not self._next_due:  # the common case at scale 'max' with no participants: no lock
             return []
         dropped: list[str] = []
+        began = time.monotonic()  # none can act on this instant before now: count silence from here at most
         with self._cond:
             while True:
                 due = [p for p, t_due in self._next_due.items() if t_due <= t + EPS_S]
-                silent = [p for p in due if time.monotonic() - self._heard[p] >= self.timeout_s]
+                silent = [p for p in due if time.monotonic() - max(self._heard[p], began) >= self.timeout_s]
                 for p in silent:
                     del self._next_due[p]
                 if silent:

@@ -6,16 +6,13 @@ import pytest
 
 from bus.session import Bus
 from maps.loader import load_map
+from missions.trials import DOCK, START, TRANSIT, UNDOCK  # noqa: F401 - Paper H Table III, for the tests here
 from sim.wind import WindSettings
 from tests.utils.harness import Harness
 from tests.utils.network import loopback_endpoint, peer_config
 from tests.utils.planners import fake_planners
 
 d = math.radians
-# Paper H Table III (N m, E m, psi deg)
-START, UNDOCK = (24.0, 31.0, d(-80.0)), (80.0, -10.0, d(-135.0))
-TRANSIT = [(-155.0, -430.0, d(0.0)), (-155.0, -430.0, d(180.0)), (30.0, -70.0, d(45.0))]
-DOCK = (51.71, -74.60, d(138.7))
 WIND_3 = WindSettings(speed=3.0, from_angle=d(45.0))
 SETTLE_S = 60.0
 """Sim seconds the vessel holds at its start before a mission starts, so DP's integral has found the

@@ -34,7 +34,7 @@ def test_paper_h_declaration_reads_as_table_ii():
     states = mission_states(PAPER_H_LEGS)
     assert [leg.name for leg in PAPER_H_LEGS] == ["Undock", "Transit1", "Reorient", "Transit2", "Dock"]
     assert names(region(states, "phase")["children"]) == [
-        "ready", "undock", "transit_1", "reorient", "transit_2", "dock", "connect", "finished"]
+        "ready", "undock", "connect", "transit_1", "reorient", "transit_2", "dock", "finished"]
     assert names(region(states, "planning")["children"]) == ["idle", "plan_transit_1", "plan_transit_2", "planned"]
     assert names(region(states, "watchdogs")["children"]) == ["nav_ok", "nav_lost"]
     assert names(states) == ["crossing", "safe_mode", "failed"]

@@ -149,3 +149,13 @@ def test_lidar_scans_are_published_with_the_outputs(bus):
     points = np.array(scans[-1].points)
     assert len(points) > 1000  # a walled basin returns nearly every ray
     assert np.all(np.hypot(*(points - berth.eta[:2]).T) <= 100.0 + 0.2)
+
+
+def test_lockstep_counts_silence_from_when_the_instant_came():
+    """One participant held the clock for longer than the timeout; the other, which could not act
+    meanwhile, is not dropped at the next instant."""
+    lockstep = Lockstep(timeout_s=0.2)
+    lockstep.ack(ClockAck(participant="node", t=0.0, period=0.1))
+    time.sleep(0.3)  # as if the clock had waited this long at t = 0 for someone else
+    threading.Timer(0.05, lambda: lockstep.ack(ClockAck(participant="node", t=0.1, period=0.1))).start()
+    assert lockstep.wait(0.1) == [] and lockstep.participants == ["node"]
