@@ -164,6 +164,28 @@ class Traffic(Message):
     targets: tuple[TargetState, ...]
 
 
+SituationName = Literal["safe", "head_on", "give_way", "stand_on", "overtaking", "overtaken", "emergency"]
+
+
+class TargetSituation(Message):
+    """One target as the collision avoidance reads it (planners.colav, Paper D §4.2): its COLREGs
+    state and the encounter measures behind it."""
+
+    id: str = Field(min_length=1, max_length=64)
+    situation: SituationName = Field(description="the state of Paper D Fig. 4 (overtaken: ownship stands on)")
+    t_cpa: float = Field(description="time to the closest point of approach, s; > 0 while closing")
+    d_cpa: float = Field(ge=0.0, description="distance at the closest point of approach, m")
+    t_crit: float | None = Field(None, description="time until the range falls to d_crit, s; null if it never does")
+    distance: float = Field(ge=0.0, description="centre-to-centre distance now, m")
+
+
+class Situations(Message):
+    """Every target's situation for one vessel, each time its collision avoidance classifies them."""
+
+    t: Time
+    targets: tuple[TargetSituation, ...]
+
+
 # ---- simulator control requests (queryable bus.keys.SIM_CONTROL)
 
 class SetTimeScale(Message):
