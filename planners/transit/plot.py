@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import shapely
 from PIL import Image, ImageDraw
+from shapely.geometry import Polygon
 
 from maps import HarbourMap
 from planners.types import Trajectory
@@ -38,7 +39,7 @@ def draw_plan(harbour: HarbourMap, path: str | Path, *, clearance_m: float, traj
     for polygon in shapely.get_parts(harbour.land):
         draw.polygon(px(shapely.get_coordinates(polygon.exterior)), fill=LAND, outline=(120, 100, 60))
     for region in corridor:
-        vertices = _polygon_of(region.A, region.b - clearance_m)
+        vertices = _polygon_of(region.A, region.b - clearance_m, harbour.boundary)
         if len(vertices) >= 3:
             draw.polygon(px(vertices), outline=CORRIDOR)
     if trajectory is not None:
@@ -49,12 +50,12 @@ def draw_plan(harbour: HarbourMap, path: str | Path, *, clearance_m: float, traj
     image.save(path)
 
 
-def _polygon_of(A: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Vertices of {p : A p <= b} (bounded, ordered by normal angle), by intersecting consecutive edges."""
-    vertices = []
-    for i in range(len(A)):
-        j = (i + 1) % len(A)
-        M = np.array([A[i], A[j]])
-        if abs(np.linalg.det(M)) > 1e-9:
-            vertices.append(np.linalg.solve(M, [b[i], b[j]]))
-    return np.array(vertices) if vertices else np.empty((0, 2))
+def _polygon_of(A: np.ndarray, b: np.ndarray, bounds: Polygon) -> np.ndarray:
+    """Corners of {p : A p <= b} within `bounds`: the bounds cut by each half-plane in turn."""
+    region = bounds
+    for normal, offset in zip(A, b):
+        on_line, along = normal * offset, np.array([-normal[1], normal[0]])
+        far = 1e5
+        region = region.intersection(Polygon([on_line + far * along, on_line - far * along,
+                                              on_line - far * along - far * normal, on_line + far * along - far * normal]))
+    return shapely.get_coordinates(region.exterior) if not region.is_empty else np.empty((0, 2))
