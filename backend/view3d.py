@@ -64,6 +64,10 @@ class View3D:
         self.harbour = harbour
         self._hulls: dict[str, viser.BoxHandle] = {}
         self._drawn: dict[str, dict[str, object]] = {"plan": {}, "convex_set": {}, "lidar": {}, "traffic": {}}
+        # viser's default city environment washes flat harbour colours out to white; plain lights keep them.
+        self.server.scene.set_environment_map(None)
+        self.server.scene.add_light_ambient("/light/ambient", intensity=0.6)
+        self.server.scene.add_light_directional("/light/sun", intensity=2.0, wxyz=(0.92, 0.38, 0.0, 0.0))
         self._draw_harbour()
         with self.server.gui.add_folder("Layers"):
             self._layers = {name: self.server.gui.add_checkbox(name, initial_value=True)

@@ -74,6 +74,7 @@ class VesselState(Schema):
 class Health(Schema):
     status: Literal["ok"]
     version: str
+    map: str = Field(description="id of the harbour map this backend runs (GET /maps/{id})")
 
 
 class ClockPublic(Schema):

@@ -53,9 +53,9 @@ async function signIn(tokens: TokenStore, api: ApiClient, dialog: HTMLDialogElem
 
 /** The harbour map the backend runs: its id and its GeoJSON in WGS84. */
 async function loadHarbour(api: ApiClient): Promise<{ id: string; geojson: HarbourGeoJson }> {
-  const [map] = await unwrap(api.GET("/api/v1/maps"));
-  const geojson = await unwrap(api.GET("/api/v1/maps/{map_id}", { params: { path: { map_id: map.id }, query: { frame: "wgs84" } } }));
-  return { id: map.id, geojson: geojson as HarbourGeoJson };
+  const { map: id } = await unwrap(api.GET("/api/v1/health"));
+  const geojson = await unwrap(api.GET("/api/v1/maps/{map_id}", { params: { path: { map_id: id }, query: { frame: "wgs84" } } }));
+  return { id, geojson: geojson as unknown as HarbourGeoJson };  // GeoJSON is checked by the map loader, not the schema
 }
 
 /** The map frame's origin, from the vessel's position given in both NED and WGS84. */

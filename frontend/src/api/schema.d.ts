@@ -53,7 +53,7 @@ export interface paths {
         };
         /**
          * Health
-         * @description Liveness; the only endpoint that needs no token.
+         * @description Liveness, and the harbour map this backend runs; the only endpoint that needs no token.
          */
         get: operations["health_api_v1_health_get"];
         put?: never;
@@ -611,6 +611,11 @@ export interface components {
         };
         /** Health */
         Health: {
+            /**
+             * Map
+             * @description id of the harbour map this backend runs (GET /maps/{id})
+             */
+            map: string;
             /**
              * Status
              * @constant
