@@ -30,7 +30,7 @@ def closest_points(point: np.ndarray, segments: np.ndarray, sigma: np.ndarray = 
     p_ab = p_a (1 - ω) + p_b ω,  ω = clip(-(p_a - p)' Σ (p_b - p_a) / |p_b - p_a|^2_Σ, 0, 1)."""
     p_a, p_b = segments[:, 0], segments[:, 1]
     along = p_b - p_a
-    length_sq = np.einsum("ij,jk,ik->i", along, sigma, along)
-    towards = -np.einsum("ij,jk,ik->i", p_a - point, sigma, along)
+    length_sq = np.sum(along @ sigma * along, axis=1)
+    towards = -np.sum((p_a - point) @ sigma * along, axis=1)
     omega = np.clip(np.divide(towards, length_sq, out=np.zeros_like(towards), where=length_sq > 0), 0.0, 1.0)
     return p_a * (1 - omega)[:, None] + p_b * omega[:, None]

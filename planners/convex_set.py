@@ -7,7 +7,7 @@ An ellipse {p : (p - seed)' Σ (p - seed) <= r^2} grows about the seed until it 
 each segment (map edge, ultrasonic) touches it at its closest point in the Σ-metric (eqs. 14-18), each
 point (lidar) is its own contact point (§IV-B). The tangent half-plane at a contact point is
 (p_ab - seed)' Σ p <= (p_ab - seed)' Σ p_ab (eqs. 19-22), scaled to a unit normal (eqs. 24-25) so
-that b - A p is a distance in metres. Redundant half-planes are removed (eqs. 26-29) and the K with the
+that b - A p is a distance in metres. Of the non-redundant half-planes (eqs. 26-29) the K with the
 nearest contact points are kept: fewer rows, so an outer approximation of the full set (Paper G).
 """
 
@@ -23,18 +23,19 @@ K_DOCKING = 8   # Paper G Table 2
 K_TRANSIT = 12  # Paper F: at most 12 half-spaces per corridor region
 
 # ---- choices (not from the thesis)
-FAR_M = 1e5               # a square this far from the seed bounds the set where no obstacle does
 CONTACT_GRID_M = 1e-6     # contact points closer than this are one point
-RAY_TOLERANCE_RAD = 1e-12  # dual points this close in angle are one ray; the nearer ones dropped shift
-                           # a boundary by at most RAY_TOLERANCE_RAD * FAR_M = 0.1 um inside the far square
+FAR_M = 1e5               # a square this far from the seed bounds the set where no obstacle does
+STRAIGHT_TURN = 1e-9      # sine of a turn too small to be sure of its sign
+PEEL_UNTIL = 0.1          # peel dual points while a pass removes more than this fraction of them
 PLAN_TOLERANCE_M = 1e-3   # a previous plan may lie this far outside a new set (solver tolerance)
 
+FAR_A = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]]) / np.sqrt(2)  # the far square's normals
 OCTAGON_DIRECTIONS = np.column_stack([np.cos(np.arange(8) * np.pi / 4), np.sin(np.arange(8) * np.pi / 4)])
 
 
 @dataclass(frozen=True)
 class ConvexSet:
-    """{p : A p <= b}: rows are unit outward normals in NED (north, east), ordered by normal angle."""
+    """{p : A p <= b}: rows are unit outward normals in NED (north, east), nearest contact first."""
 
     A: np.ndarray         # (M, 2), M <= K
     b: np.ndarray         # (M,) m
@@ -51,76 +52,94 @@ def convex_set(seed: np.ndarray, segments: np.ndarray = np.empty((0, 2, 2)), poi
     """The K-nearest non-redundant tangent half-planes about `seed`; k=None keeps all non-redundant ones.
 
     segments (N, 2, 2) [[north, east], [north, east]]; points (P, 2); sigma the SPD matrix Σ (Paper G
-    Table 2: I).
+    Table 2: I). Nearest is in the Σ-metric, the order in which the growing ellipse touches them.
     """
     seed = np.asarray(seed, float)
     sigma = np.eye(2) if sigma is None else np.asarray(sigma, float)
-    contacts = _distinct(np.concatenate([closest_points(seed, segments, sigma), np.reshape(points, (-1, 2))]))
+    contacts = np.concatenate([closest_points(seed, segments, sigma), np.reshape(points, (-1, 2))])
     offset = contacts - seed
-    distance_sq = np.einsum("ij,jk,ik->i", offset, sigma, offset)
-    contacts, offset, distance_sq = contacts[distance_sq > 0], offset[distance_sq > 0], distance_sq[distance_sq > 0]
+    distance_sq = np.sum(offset @ sigma * offset, axis=1)
+    touching = distance_sq > 0  # an obstacle at the seed itself has no tangent
+    contacts, offset, distance_sq = contacts[touching], offset[touching], distance_sq[touching]
     gradient = offset @ sigma
     A = gradient / np.linalg.norm(gradient, axis=1, keepdims=True)
-    b = np.einsum("ij,ij->i", A, contacts)
-    kept = non_redundant(A, b, seed)
-    if k is not None:
-        kept = kept[np.sort(np.argsort(distance_sq[kept], kind="stable")[:k])]
-    return ConvexSet(A=A[kept], b=b[kept], seed=seed, contacts=contacts[kept])
+    h = np.sum(A * offset, axis=1)  # distance from the seed to each boundary line: b = h + A seed
+    rows = _distinct(contacts, _thinned(A, h))
+    kept = _bounding(A, h, rows[np.argsort(distance_sq[rows], kind="stable")], k)
+    return ConvexSet(A=A[kept], b=h[kept] + A[kept] @ seed, seed=seed, contacts=contacts[kept])
 
 
-def non_redundant(A: np.ndarray, b: np.ndarray, seed: np.ndarray) -> np.ndarray:
-    """Indices, in order of normal angle, of the rows of A p <= b that bound the set (Paper G eqs. 26-29).
+def _thinned(A: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """The rows of {x : A x <= h} (x relative to the seed) that may bound it: all but some sure to be
+    redundant. Paper G finds the redundant rows (eqs. 26-29) with qhull on the dual points A_i / h_i,
+    whose hull vertices are the bounding rows. Here the dual points inside a disc the hull surely holds
+    are dropped (Akl-Toussaint), then clearly reflex ones are peeled off (`_peel`)."""
+    A_all, h_all = np.concatenate([A, FAR_A]), np.concatenate([h, np.full(len(FAR_A), FAR_M)])
+    dual = A_all / h_all[:, None]
+    outside = np.flatnonzero(h_all * _inner_radius(dual) <= 1.0)
+    rows = _peel(outside[np.argsort(np.arctan2(dual[outside, 1], dual[outside, 0]))], dual)
+    return np.sort(rows[rows < len(A)])
 
-    Row i is needed iff its dual point d_i = A_i / (b_i - A_i seed) is a vertex of the convex hull of all
-    dual points (Paper G, via qhull). In 2-D: sorted by angle about the origin, one point per ray, the
-    dual points form a star-shaped polygon, and a reflex vertex of it is never a hull vertex, so peeling
-    reflex vertices until none is left leaves the hull. A far square keeps the origin strictly inside.
-    """
-    far_A = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]]) / np.sqrt(2)
-    A_all = np.concatenate([A, far_A])
-    dual = A_all / (np.concatenate([b, far_A @ seed + FAR_M]) - A_all @ seed)[:, None] + 0.0  # no -0.0
-    radius_sq = np.einsum("ij,ij->i", dual, dual)
-    candidates = np.flatnonzero(radius_sq >= _inner_radius(dual) ** 2)
-    hull = _farthest_per_ray(candidates, np.arctan2(dual[candidates, 1], dual[candidates, 0]), radius_sq[candidates])
+
+def _bounding(A: np.ndarray, h: np.ndarray, rows: np.ndarray, k: int | None) -> np.ndarray:
+    """The first k of `rows`, in their order, that bound {x : A_rows x <= h_rows} within the far square:
+    Paper G's LP (27), min h_i - A_i x subject to the other rows, is < 0; in 2-D it is closed-form."""
+    A_c, h_c = np.concatenate([A[rows], FAR_A]), np.concatenate([h[rows], np.full(len(FAR_A), FAR_M)])
+    kept = []
+    for i, row in enumerate(rows):
+        if len(kept) == k:
+            break
+        if _facet_length(A_c, h_c, i) > 0:
+            kept.append(row)
+    return np.asarray(kept, dtype=int)
+
+
+def _peel(hull: np.ndarray, dual: np.ndarray) -> np.ndarray:
+    """Drop repeated and clearly reflex vertices of the star-shaped polygon of dual points (in order of
+    angle about the origin, which the far square keeps inside the hull): a reflex vertex is never a hull
+    vertex.
+    Nearly straight turns stay, for the LP to decide, as their sign is rounding noise; so does what is
+    left once a pass removes few, as long concave chains lose only their ends at each pass."""
     while True:
         vertex = dual[hull]
         into, out_of = vertex - np.roll(vertex, 1, axis=0), np.roll(vertex, -1, axis=0) - vertex
-        convex = into[:, 0] * out_of[:, 1] - into[:, 1] * out_of[:, 0] > 0
-        if convex.all():
-            return hull[hull < len(A)]
-        hull = hull[convex]
+        turn = into[:, 0] * out_of[:, 1] - into[:, 1] * out_of[:, 0]
+        repeated = (into[:, 0] == 0) & (into[:, 1] == 0)  # a copy of the point before it
+        drop = repeated | (turn < -STRAIGHT_TURN * np.hypot(*into.T) * np.hypot(*out_of.T))
+        hull = hull[~drop]
+        if np.count_nonzero(drop) <= PEEL_UNTIL * len(hull):
+            return hull
 
 
-def _farthest_per_ray(indices: np.ndarray, angle: np.ndarray, radius_sq: np.ndarray) -> np.ndarray:
-    """The farthest point of each ray from the origin, in order of angle. A nearer point on a ray is
-    inside the hull, and with two of them beside the farthest its turn would be rounding noise."""
-    by_angle = np.argsort(angle)
-    ray = np.cumsum(np.r_[0, np.diff(angle[by_angle]) > RAY_TOLERANCE_RAD])
-    if angle[by_angle[0]] + 2 * np.pi - angle[by_angle[-1]] <= RAY_TOLERANCE_RAD:
-        ray[ray == ray[-1]] = 0
-    farthest_first = by_angle[np.lexsort((-radius_sq[by_angle], ray))]
-    first_of_ray = np.r_[True, np.diff(np.sort(ray)) > 0]
-    return indices[farthest_first[first_of_ray]]
+def _facet_length(A: np.ndarray, h: np.ndarray, i: int) -> float:
+    """Length of row i's line x = h_i A_i + s t (t its tangent) inside all the other rows: for row j,
+    s (A_j . t) <= h_j - h_i (A_j . A_i)."""
+    rate = A[:, 1] * A[i, 0] - A[:, 0] * A[i, 1]
+    room = h - h[i] * (A @ A[i])
+    room[i] = np.inf  # a row does not clip itself
+    if np.any(room[rate == 0] < 0):
+        return -np.inf  # a parallel row nearer than this one hides it
+    bound = np.divide(room, rate, out=np.zeros_like(room), where=rate != 0)
+    return np.min(bound[rate > 0], initial=np.inf) - np.max(bound[rate < 0], initial=-np.inf)
 
 
 def _inner_radius(dual: np.ndarray) -> float:
-    """The radius of a disc about the origin inside the dual hull, from the octagon of the extreme dual
-    points in eight directions (Akl-Toussaint). Dual points inside it are not hull vertices; in the primal
-    this says the set lies within 1/radius of the seed, so farther contacts cannot cut it."""
+    """The radius of a disc about the origin inside the convex hull of the dual points A_i / h_i, from
+    the octagon of the extreme ones in eight directions; 0 if the octagon misses the origin. In the
+    primal: the set lies within 1/radius of the seed, so no row farther than that can cut it."""
     octagon = dual[np.argmax(dual @ OCTAGON_DIRECTIONS.T, axis=0)]
     edge = np.roll(octagon, -1, axis=0) - octagon
     length = np.hypot(edge[:, 0], edge[:, 1])
     origin_side = (edge[:, 1] * octagon[:, 0] - edge[:, 0] * octagon[:, 1])[length > 0] / length[length > 0]
-    return max(float(origin_side.min()), 0.0)
+    return max(float(origin_side.min()), 0.0) if origin_side.size else 0.0
 
 
-def _distinct(points: np.ndarray) -> np.ndarray:
-    """One of each point found twice (a polygon vertex is the contact point of both its edges). Two
-    copies of a row would look collinear to the peeling and neither would survive it; points on distinct
-    grid cells are far enough apart for its turn signs to be exact."""
-    cell = np.round(points / CONTACT_GRID_M)
+def _distinct(points: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """One row per contact point found twice (a polygon vertex is the contact point of both its edges):
+    two copies of a row would each hide the other. Points in one grid cell are one."""
+    cell = np.round(points[rows] / CONTACT_GRID_M)
     _, first = np.unique(cell[:, 0] + 1j * cell[:, 1], return_index=True)
-    return points[np.sort(first)]
+    return rows[np.sort(first)]
 
 
 def accept_new_set(current: ConvexSet, candidate: ConvexSet, plan_corners: np.ndarray) -> ConvexSet:

@@ -4,7 +4,7 @@ import shapely
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-from shapely.geometry import LineString, Point
+from shapely.geometry import LineString, Point, Polygon, box
 
 from maps import load_map
 from maps.geometry import closest_points
@@ -23,19 +23,17 @@ def _samples(segments, points, per_segment=64):
     return np.concatenate([along.reshape(-1, 2), points])
 
 
-def _facet_length(A, b, row, far_seed, twin_tolerance=1e-5):
-    """Length of row's boundary line inside the other rows and the far square: > 0 iff the row is needed.
-    Rows within the tolerance of this one are its twins (contact points 1 um apart are one) and ignored."""
-    far_A = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]]) / np.sqrt(2)
+def _violation_without(A, b, row, seed, twin_tolerance=1e-5, reach=FAR_M):
+    """Paper G's LP (27) by vertex enumeration: how far the set of the other rows (clipped to a square
+    `reach` about the seed) pokes out of row's half-plane; > 0 iff the row is needed. Rows within the
+    tolerance of this one are its twins (contact points 1 um apart are one) and left out."""
     twins = np.all(np.abs(np.column_stack([A, b]) - [*A[row], b[row]]) < twin_tolerance, axis=1)
-    A_all, b_all = np.concatenate([A[~twins], far_A]), np.concatenate([b[~twins], far_A @ far_seed + FAR_M])
-    base, direction = A[row] * b[row], np.array([-A[row, 1], A[row, 0]])
-    rate, room = A_all @ direction, b_all - A_all @ base
-    if np.any(room[rate == 0] < 0):
-        return -np.inf
-    upper = np.min(room[rate > 0] / rate[rate > 0], initial=np.inf)
-    lower = np.max(room[rate < 0] / rate[rate < 0], initial=-np.inf)
-    return upper - lower
+    others = box(seed[0] - reach, seed[1] - reach, seed[0] + reach, seed[1] + reach)
+    for a, c in zip(A[~twins], b[~twins]):
+        foot, tangent = a * c, np.array([-a[1], a[0]])
+        others = others.intersection(Polygon([foot + 3 * reach * tangent, foot - 3 * reach * tangent,
+                                              foot - 3 * reach * (tangent + a), foot + 3 * reach * (tangent - a)]))
+    return float(np.max(shapely.get_coordinates(others) @ A[row] - b[row]))
 
 
 def _rows(half_planes):
@@ -73,11 +71,11 @@ def test_kept_rows_are_exactly_the_non_redundant_ones(seed, segments, points):
     full = convex_set(seed, segments, points, k=None)
     kept = np.column_stack([full.A, full.b])
     for row in range(len(A)):
-        facet = _facet_length(A, b, row, seed)
+        violation = _violation_without(A, b, row, seed)
         if np.any(np.all(np.abs(kept - [*A[row], b[row]]) < 1e-5, axis=1)):
-            assert facet > -1e-6
+            assert violation > -1e-6
         else:
-            assert facet < 1e-6
+            assert violation < 1e-6
 
 
 @settings(deadline=None)
