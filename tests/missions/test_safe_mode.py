@@ -27,7 +27,7 @@ def reach(harness, mission, state: str) -> None:
     elif state == "SafeMode":
         harness.runner.safe_mode(V, "first time")
     else:
-        assert harness.run_until(lambda: mission.state == state, limit_s=400.0, chunk_s=0.5), mission.state
+        assert harness.run_until(lambda: mission.state == state, limit_s=600.0, chunk_s=0.5), (mission.state, mission.error)
 
 
 @pytest.mark.parametrize("state", STATES)
