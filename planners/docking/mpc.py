@@ -121,11 +121,11 @@ class DockingMPC:
         return np.array([eta[0], eta[1], planned + wrap_angle(eta[2] - planned)])
 
     def _solve(self, now: float, x0: np.ndarray, A: np.ndarray, b: np.ndarray) -> tuple[OcpSolution, dict[str, float]]:
-        """Warm from the previous solution shifted by the whole intervals since it was solved; cold
-        when there is none, or when the warm start fails."""
+        """Warm from the previous solution shifted by the time since it was solved; cold when there
+        is none, or when the warm start fails."""
         times = {}
         if self._solution is not None and now - self._solved_at < self.transcription.horizon_s:
-            intervals = math.floor((now - self._solved_at) / self.transcription.step_s + 0.5)
+            intervals = (now - self._solved_at) / self.transcription.step_s
             started = time.perf_counter()
             solution = self._ocp.solve(x0, self.goal, A, b, warm=self._solution, shift=intervals)
             times["ocp_warm_s"] = time.perf_counter() - started

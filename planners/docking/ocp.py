@@ -1,6 +1,6 @@
 """The docking optimal-control problem, Paper G eqs. (10)-(13) with Paper E's planning model.
 
-    DockingOCP(weights, transcription).solve(x0, goal, A, b, warm=None, shift=0) -> OcpSolution
+    DockingOCP(weights, transcription).solve(x0, goal, A, b, warm=None, shift=0.0) -> OcpSolution
 
     min  ∫ q_xy c_xy(η) + q_ψ c_ψ(η) + νᵀQν + uᵀRu + k_sᵀ s  dt     over t0 .. t0 + T     (10a), (11)
     s.t. ẋ = f(x, u)                                                planning model        (10b)
@@ -22,7 +22,7 @@ Like Paper E's, it has no wind load: the planner does not know the wind, the DP 
 action takes it.
 
 The solver is built once; every solve only sets the parameters. Warm starts reuse the previous
-primal and dual solution shifted by whole intervals, with a small initial barrier.
+primal and dual solution shifted to the new start time, with a small initial barrier.
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ class OcpSolution:
     x_dot: np.ndarray      # (4N+1, 6) the planning model's derivative there
     forces: np.ndarray     # (4N+1, 4) N, the input of each sample's interval (held at the end)
     cost: float
-    max_slack: float       # largest slack on any node after the first: > 0 means a bent constraint
+    max_slack: float       # largest slack on any node: > 0 means a bent constraint
     return_status: str     # Ipopt's
     success: bool
     iterations: int
@@ -96,7 +96,7 @@ class DockingOCP:
         X = variable(NX, N + 1, 1)      # states at the nodes
         Xc = variable(NX, N * d, d)     # states at the collocation points, interval by interval
         U = variable(NU, N, 1)          # thruster force components / f_max, held over each interval
-        S = variable(NS, N + 1, 1)      # slacks at the nodes: [convex set (m), speed (fraction of limit)]
+        S = variable(NS, N, 1)          # slacks at nodes 1..N: [convex set (m), speed (fraction of limit)]
         self._x0, self._goal = opti.parameter(NX), opti.parameter(3)
         self._A, self._b = opti.parameter(K, 2), opti.parameter(K)
         x0, goal, A, b = self._x0, self._goal, self._A, self._b
@@ -127,16 +127,17 @@ class DockingOCP:
 
         # ---- constraints (Paper G eq. 10c-e, Paper E eqs. 5-8)
         subject_to(X[:, 0] - x0, 0, equality=True)
-        north, east, psi = X[0, :], X[1, :], X[2, :]
+        # The path constraints act from node 1: node 0 is the measured state, which no slack can move.
+        north, east, psi = X[0, 1:], X[1, 1:], X[2, 1:]
         s_set, s_speed = S[0, :], S[1, :]
         corners = []
         for cx, cy in footprint_body(PARAMS):
             corner_north = north + ca.cos(psi) * cx - ca.sin(psi) * cy
             corner_east = east + ca.sin(psi) * cx + ca.cos(psi) * cy
             corners.append(ca.mtimes(A[:, 0], corner_north) + ca.mtimes(A[:, 1], corner_east)
-                           - ca.repmat(b, 1, N + 1) - ca.repmat(s_set, K, 1))
+                           - ca.repmat(b, 1, N) - ca.repmat(s_set, K, 1))
         subject_to(ca.vertcat(*corners), 1)
-        speed = X[3:6, :] / ca.repmat(ca.DM(config.SPEED_LIMITS), 1, N + 1)
+        speed = X[3:6, 1:] / ca.repmat(ca.DM(config.SPEED_LIMITS), 1, N)
         bound = 1 + ca.repmat(s_speed, 3, 1)
         subject_to(ca.vertcat(speed - bound, -speed - bound), 1)
         subject_to(ca.vertcat(U[0, :] ** 2 + U[1, :] ** 2, U[2, :] ** 2 + U[3, :] ** 2) - 1, 1)
@@ -145,7 +146,7 @@ class DockingOCP:
 
         # ---- initial guess (cold start): hold the measured state, no thrust, no slack
         self._cold_guess = ca.Function("cold_guess", [x0], [ca.vertcat(
-            ca.vec(ca.repmat(x0, 1, N + 1)), ca.vec(ca.repmat(x0, 1, N * d)), ca.DM.zeros(NU * N), ca.DM.zeros(NS * (N + 1)))])
+            ca.vec(ca.repmat(x0, 1, N + 1)), ca.vec(ca.repmat(x0, 1, N * d)), ca.DM.zeros(NU * N), ca.DM.zeros(NS * N))])
 
         # ---- solvers, built once: the NLP expanded to scalar expressions, then two Ipopt set-ups
         parameters = ca.vertcat(x0, goal, ca.vec(A), b)
@@ -161,9 +162,9 @@ class DockingOCP:
         self._lock = threading.Lock()  # one solver, shared by every session (and the API) across threads
 
     def solve(self, x0: np.ndarray, goal: np.ndarray, A: np.ndarray, b: np.ndarray,
-              warm: OcpSolution | None = None, shift: int = 0) -> OcpSolution:
+              warm: OcpSolution | None = None, shift: float = 0.0) -> OcpSolution:
         """Solve from x0 (6,) towards goal (3,) inside {p : A p <= b} (K rows); `warm` is the previous
-        solution, whose first `shift` intervals have passed."""
+        solution, of which `shift` intervals (a fraction allowed) have passed."""
         p = np.concatenate([x0, goal, np.asarray(A, float).ravel(order="F"), b])
         lbg, ubg = (np.asarray(v).ravel() for v in self._bounds(p))
         with self._lock:
@@ -188,7 +189,7 @@ class DockingOCP:
         forces = np.repeat(U, d + 1, axis=1).T
         forces = np.concatenate([forces, forces[-1:]]) * config.PLANNING_FORCE_MAX_N
         x_dot = np.asarray(self._model.map(len(t))(x.T, forces.T)).T
-        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S[:, 1:].max()),
+        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()),
                            return_status=stats["return_status"], success=bool(stats["success"]),
                            iterations=int(stats["iter_count"]), w=w, lam_x=lam_x, lam_g=lam_g)
 
@@ -217,17 +218,20 @@ def _collocation_coefficients(tau_root: np.ndarray) -> tuple[np.ndarray, np.ndar
     return C, D, B
 
 
-def _shift(vector: np.ndarray, blocks: list[_Block], intervals: int) -> np.ndarray:
-    """The vector with each time block moved `intervals` control intervals earlier; its last column
-    fills the freed tail (the plan holds its end)."""
+def _shift(vector: np.ndarray, blocks: list[_Block], intervals: float) -> np.ndarray:
+    """The vector with each time block moved `intervals` control intervals earlier, interpolating
+    linearly between intervals for a fractional shift; its last column fills the freed tail (the plan
+    holds its end)."""
+    whole, part = divmod(intervals, 1.0)
     shifted = vector.copy()
     for block in blocks:
-        if block.per_interval == 0 or intervals == 0:
+        if block.per_interval == 0:
             continue
         size = block.rows * block.cols
         matrix = vector[block.offset:block.offset + size].reshape(block.cols, block.rows)  # rows are columns
-        source = np.minimum(np.arange(block.cols) + intervals * block.per_interval, block.cols - 1)
-        shifted[block.offset:block.offset + size] = matrix[source].ravel()
+        base = np.minimum(np.arange(block.cols) + int(whole) * block.per_interval, block.cols - 1)
+        after = np.minimum(base + block.per_interval, block.cols - 1)
+        shifted[block.offset:block.offset + size] = ((1 - part) * matrix[base] + part * matrix[after]).ravel()
     return shifted
 
 

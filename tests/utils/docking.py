@@ -33,10 +33,22 @@ class DockingRun:
     eta: list[np.ndarray] = field(default_factory=list)        # measured pose at each control step
     nu: list[np.ndarray] = field(default_factory=list)
     clearance_m: list[float] = field(default_factory=list)     # footprint to land and obstacles
+    starts: list[tuple[float, np.ndarray, np.ndarray]] = field(default_factory=list)  # (t, eta, nu) of each replan
     results: list[PlanResult] = field(default_factory=list)
     sets: list[ConvexSet] = field(default_factory=list)
     plans: list[Trajectory] = field(default_factory=list)
     points: list[np.ndarray] = field(default_factory=list)     # lidar points at each replan
+
+    def docked_at(self, goal, tolerance=(0.3, 3.0, 0.05)) -> float | None:
+        """The time (s) from which the vessel stays within (m, deg, m/s) of the goal pose, at rest."""
+        eta, nu = np.array(self.eta), np.array(self.nu)
+        heading = np.degrees(np.abs(np.remainder(eta[:, 2] - goal[2] + np.pi, 2 * np.pi) - np.pi))
+        inside = ((np.hypot(*(eta[:, :2] - goal[:2]).T) <= tolerance[0]) & (heading <= tolerance[1])
+                  & (np.hypot(nu[:, 0], nu[:, 1]) < tolerance[2]))
+        outside = np.flatnonzero(~inside)
+        if not inside[-1]:
+            return None
+        return self.t[outside[-1] + 1] if len(outside) else self.t[0]
 
     def errors(self, goal) -> tuple[float, float, float]:
         """Final position error (m), heading error (deg) and speed (m/s)."""
@@ -59,6 +71,7 @@ def run_docking(problem: DockingProblem, start, duration_s: float, *, obstacles:
         t = k * LOOP_PERIOD_S
         if mpc.due(t):
             points = scan(state.eta[:2], seen)
+            run.starts.append((t, state.eta, state.nu))
             run.results.append(mpc.replan(t, state.eta, state.nu, points))
             run.sets.append(mpc.convex_set)
             run.points.append(points)

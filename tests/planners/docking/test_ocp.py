@@ -88,3 +88,4 @@ def test_shift_moves_each_time_block_and_holds_its_last_column():
     vector = np.array([1, 10, 2, 20, 3, 30, 7, 70], float)
     np.testing.assert_array_equal(_shift(vector, blocks, 1), [2, 20, 3, 30, 3, 30, 7, 70])
     np.testing.assert_array_equal(_shift(vector, blocks, 0), vector)
+    np.testing.assert_array_equal(_shift(vector, blocks, 0.5), [1.5, 15, 2.5, 25, 3, 30, 7, 70])
