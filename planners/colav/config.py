@@ -86,6 +86,9 @@ class MidLevelConfig:
     """Choice: the homotopy steps when every target's situation is what it was at the last solve. The
     homotopy is there to let a newly constrained obstacle be passed on its better side (§4.5); a plan
     warm from the last solution is on that side already, and one step keeps the solve time low."""
+    slack_tolerance: float = 1e-6
+    """Choice: a homotopy step whose solution uses no more slack than this ends the homotopy early
+    (straight to K_ξ = ∞, which then finds the same plan)."""
     ellipse_axes: tuple[float, float] = (metres(600.0), metres(225.0))  # m, [x_a, y_a] of a moving obstacle, §6.1
     ellipse_eps: float = 1e-2                # ε of eq. (4), absent from Paper D. Choice
     speed_bounds: tuple[float, float] = (0.5, 2.5)
@@ -93,7 +96,7 @@ class MidLevelConfig:
     transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
     max_targets: int = 4
     """Choice: obstacle slots in the NLP, built once; unused slots are switched off by a parameter."""
-    max_iterations: int = 200                # Choice: Ipopt's limit per homotopy step
+    max_iterations: int = 100                # Choice: Ipopt's limit per homotopy step (a converging one takes 5-50)
     max_cpu_s: float = 1.0                   # Choice: Ipopt's CPU limit per homotopy step
     warm_mu_init: float = 1e-6               # Ipopt's initial barrier when warm, as Paper F §IV-B
     warm_bound_push: float = 1e-9            # Choice: how far Ipopt may push a warm point off its bounds

@@ -72,13 +72,14 @@ class MidLevelOCP:
         def f(eta, x_r):
             return ca.vertcat(x_r[0] * ca.cos(eta[2]), x_r[0] * ca.sin(eta[2]), x_r[1])
 
-        shooting = [X[:, 0] - eta0]
-        for k in range(N):
-            k1 = f(X[:, k], U[:, k])
-            k2 = f(X[:, k] + h / 2 * k1, U[:, k])
-            k3 = f(X[:, k] + h / 2 * k2, U[:, k])
-            k4 = f(X[:, k] + h * k3, U[:, k])
-            shooting.append(X[:, k + 1] - (X[:, k] + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)))
+        eta_s, x_r_s = ca.SX.sym("eta_s", 3), ca.SX.sym("x_r_s", 2)
+        k1 = f(eta_s, x_r_s)
+        k2 = f(eta_s + h / 2 * k1, x_r_s)
+        k3 = f(eta_s + h / 2 * k2, x_r_s)
+        k4 = f(eta_s + h * k3, x_r_s)
+        rk4 = ca.Function("rk4", [eta_s, x_r_s], [eta_s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+        self._rollout = rk4.mapaccum(N)
+        shooting = [X[:, 0] - eta0] + [X[:, k + 1] - rk4(X[:, k], U[:, k]) for k in range(N)]
 
         # ---- objective (eq. 18): Huber tracking, Rule 8, COLREGs potentials, homotopy slack
         phi_p = cfg.k_p * (cfg.sigma * ca.sum1(ca.sum2(omega)) + 0.5 * ca.sumsqr(mu))               # eq. (20)
@@ -128,10 +129,12 @@ class MidLevelOCP:
     def size(self) -> int:
         return self._w.numel()
 
-    def initial_guess(self, eta: np.ndarray, x_r: np.ndarray, params: MidParams) -> np.ndarray:
-        """w from poses (N_p+1, 3) and velocities (N_p, 2): Huber slacks matched to the tracking error,
-        ξ zero (the first homotopy step lets the constraints be bent)."""
+    def initial_guess(self, x_r: np.ndarray, params: MidParams) -> np.ndarray:
+        """w from velocities x_r (N_p, 2), the poses rolled out from η_0 with them (so the guess meets
+        the dynamics), Huber slacks matched to the tracking error, ξ zero (the first homotopy step lets
+        the constraints be bent)."""
         N, M = self.cfg.steps, self.cfg.max_targets
+        eta = np.vstack([params.eta0, np.asarray(self._rollout(params.eta0, x_r.T)).T])
         error = np.abs(eta[1:, :2] - params.reference).T
         omega = np.maximum(error - self.cfg.sigma, 0.0)
         return np.concatenate([eta.ravel(), x_r.ravel(), omega.ravel(order="F"),

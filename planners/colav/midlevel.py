@@ -18,6 +18,7 @@ from functools import cache
 import numpy as np
 
 from planners.colav.config import MidLevelConfig
+from planners.colav.costs import log_ellipse
 from planners.colav.mid_ocp import SLOT, MidLevelOCP, MidParams, MidSolution
 from planners.colav.reference import kinematic_trajectory
 from planners.colav.types import Situation, TargetSituation, TargetTrack
@@ -35,10 +36,13 @@ def shared_ocp(cfg: MidLevelConfig) -> MidLevelOCP:
     return MidLevelOCP(cfg)
 
 
-def target_slots(situations: tuple[TargetSituation, ...], targets: tuple[TargetTrack, ...],
+def target_slots(situations: tuple[TargetSituation, ...], targets: tuple[TargetTrack, ...], own: np.ndarray,
                  cfg: MidLevelConfig) -> tuple[np.ndarray, float]:
     """The NLP's slots and stand-on weight from the situations (Paper D §4.2, eq. 23). With more
-    targets than slots, the nearest take them."""
+    targets than slots, the nearest take them. A target whose ellipse holds the ownship position `own`
+    keeps its potential but not its constraint: no plan from inside could meet it, and Ipopt would
+    spend its iteration limit finding that out (Paper D §6.3 meets this after an SO or EM exit and
+    re-uses the last plan; here the short-term layer keeps the distance meanwhile)."""
     by_id = {t.id: t for t in targets}
     slots = np.zeros((cfg.max_targets, SLOT))
     slots[:, 0] = FAR_M
@@ -52,7 +56,8 @@ def target_slots(situations: tuple[TargetSituation, ...], targets: tuple[TargetT
     constrained = [s for s in ranked if not s.situation.stands_on][:cfg.max_targets]
     for i, s in enumerate(constrained):
         t = by_id[s.id]
-        slots[i] = [t.north, t.east, *t.velocity, t.course, 1.0,
+        inside = log_ellipse(own[0], own[1], t.north, t.east, cfg.ellipse_axes, t.course, cfg.ellipse_eps) > 0.0
+        slots[i] = [t.north, t.east, *t.velocity, t.course, float(not inside),
                     float(s.situation is Situation.HEAD_ON), float(s.situation is Situation.GIVE_WAY)]
     return slots, stand_on
 
@@ -75,16 +80,18 @@ class MidLevelMPC:
              targets: tuple[TargetTrack, ...]) -> PlanResult:
         """One iteration from the measured pose eta and body velocity nu; reference (N_p, 2) is
         p̄_d,1..N_p (Paper D eq. 16). The whole homotopy runs when a situation changed since the last
-        solve, only cfg.steady_k_xi otherwise."""
+        solve, only cfg.steady_k_xi otherwise; steps whose predecessor used no slack are skipped."""
         eta, nu = np.asarray(eta, float), np.asarray(nu, float)
         eta0 = self._continuous(now, eta)
-        slots, stand_on = target_slots(situations, targets, self.cfg)
+        slots, stand_on = target_slots(situations, targets, eta[:2], self.cfg)
         params = MidParams(eta0, float(np.hypot(nu[0], nu[1])), np.asarray(reference, float), slots, stand_on)
         w, previous = self._warm(now, params), None
         states = {s.id: s.situation for s in situations}
         steady = self._solution is not None and states == self._states
         started, cpu, solution = time.perf_counter(), time.process_time(), None
         for k_xi in self.cfg.steady_k_xi if steady else self.cfg.k_xi:
+            if previous is not None and previous.max_slack <= self.cfg.slack_tolerance and not math.isinf(k_xi):
+                continue  # no slack in use: a larger K_ξ would find the same plan, go to the last step
             solution = self.ocp.solve(params, k_xi, w, previous)
             if solution.success:
                 previous = solution
@@ -108,19 +115,13 @@ class MidLevelMPC:
         return np.array([eta[0], eta[1], planned + wrap_angle(eta[2] - planned)])
 
     def _warm(self, now: float, params: MidParams) -> np.ndarray:
-        """The previous solution shifted by the whole steps since it was solved, its last step
-        repeated; with none, a run along the reference at its own pace."""
+        """The previous solution's velocities shifted by the whole steps since it was solved, its last
+        step repeated; with none, the current speed held on the current heading."""
         N, h = self.cfg.steps, self.cfg.step_s
         if self._solution is not None:
             shift = int(round((now - self._solved_at) / h))
             if 0 <= shift < N:
-                eta = np.vstack([self._solution.eta[shift:], np.repeat(self._solution.eta[-1:], shift, axis=0)])
                 x_r = np.vstack([self._solution.x_r[shift:], np.repeat(self._solution.x_r[-1:], shift, axis=0)])
-                eta[0] = params.eta0
-                return self.ocp.initial_guess(eta, x_r, params)
-        path = np.vstack([params.eta0[:2], params.reference])
-        step = np.diff(path, axis=0)
-        psi = np.unwrap(np.concatenate([[params.eta0[2]], np.arctan2(step[:, 1], step[:, 0])]))
-        speed = np.clip(np.hypot(*step.T) / h, *self.cfg.speed_bounds)
-        eta = np.column_stack([path, psi])
-        return self.ocp.initial_guess(eta, np.column_stack([speed, np.diff(psi) / h]), params)
+                return self.ocp.initial_guess(x_r, params)
+        speed = np.clip(params.speed0, *self.cfg.speed_bounds)
+        return self.ocp.initial_guess(np.tile([speed, 0.0], (N, 1)), params)

@@ -9,6 +9,7 @@ classifier gave it (its first state other than SF and EM):
                 of it (Rules 15-16)
     stand-on / overtaken   no course or speed change while it is the only duty, until the emergency
                 (Rule 17 first part)
+    overtaking  keeps clear: passes no nearer than the mid-level ellipse's lateral semi-axis (Rule 13)
     head-on, give-way and emergency   the manoeuvre is readily observable (Rule 8)
 Courses are over ground, from the body velocity; the nominal course is north (tests.utils.colav).
 """
@@ -32,6 +33,8 @@ OBSERVABLE_COURSE_RAD, OBSERVABLE_SPEED_FRACTION = math.radians(15.0), 0.5
 speed change of at least half the nominal speed. COLREGs gives no number."""
 MOVING_FRACTION = 0.3
 """Choice: below this fraction of the nominal speed the course over ground is not judged."""
+TRACKING_TOLERANCE_M = 1.0
+"""Choice: how far the DP controller may let the vessel inside a planned clearance."""
 ACTIVE = (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.OVERTAKING, Situation.EMERGENCY)
 """States in which the ownship has a duty to act."""
 
@@ -97,6 +100,8 @@ def evaluate(run: Run, cfg: ColavConfig = ColavConfig()) -> Evaluation:
             verdicts.append(_port_to_port(run, tid, distances[tid]))
         if role is Situation.GIVE_WAY:
             verdicts.append(_astern(run, tid))
+        if role is Situation.OVERTAKING:
+            verdicts.append(_keeps_clear(tid, distances[tid], cfg.mid.ellipse_axes[1]))
         if role in (Situation.STAND_ON, Situation.OVERTAKEN):
             others = [np.isin(np.array(s), ACTIVE) for i, s in run.situations.items() if i != tid]
             alone = (states == role) & ~np.any(others, axis=0) if others else states == role
@@ -131,6 +136,12 @@ def _astern(run: Run, tid: str) -> Verdict:
     return Verdict(tid, "passes astern", bool(np.all(ahead < 0.0)),
                    f"crossed its track {-float(ahead.max()):.1f} m astern" if np.all(ahead < 0.0)
                    else f"crossed its track {float(ahead.max()):.1f} m ahead")
+
+
+def _keeps_clear(tid: str, distance: np.ndarray, lateral: float) -> Verdict:
+    least = float(distance.min())
+    return Verdict(tid, "keeps clear", least >= lateral - TRACKING_TOLERANCE_M,
+                   f"passed {least:.1f} m off, against a lateral semi-axis of {lateral:.2f} m")
 
 
 def _stands_on(tid: str, chi: np.ndarray, U: np.ndarray, alone: np.ndarray) -> Verdict:

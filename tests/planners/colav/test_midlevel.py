@@ -35,11 +35,20 @@ def test_stand_on_and_emergency_targets_leave_the_constraints_for_a_stand_on_cos
     situations = (_situation("so", Situation.STAND_ON), _situation("em", Situation.EMERGENCY),
                   _situation("ho", Situation.HEAD_ON, 30.0), _situation("gw", Situation.GIVE_WAY, 40.0),
                   _situation("ot", Situation.OVERTAKING, 60.0))
-    slots, stand_on = target_slots(situations, targets, cfg)
+    slots, stand_on = target_slots(situations, targets, np.array([-100.0, 0.0]), cfg)
     assert stand_on == cfg.k_so + cfg.k_em
     # nearest first: HO, GW, OT constrained; HO and GW with their potentials; the last slot unused
     assert slots[:, 5].tolist() == [1.0, 1.0, 1.0, 0.0]
     assert slots[:, 6].tolist() == [1.0, 0.0, 0.0, 0.0] and slots[:, 7].tolist() == [0.0, 1.0, 0.0, 0.0]
+
+
+def test_a_target_whose_ellipse_holds_the_ownship_is_not_a_constraint():
+    cfg = MidLevelConfig()
+    target = TargetTrack("ho", 50.0, 0.0, math.pi, 1.5)
+    situations = (_situation("ho", Situation.HEAD_ON),)
+    inside, _ = target_slots(situations, (target,), np.array([50.0 - 0.9 * cfg.ellipse_axes[0], 0.0]), cfg)
+    outside, _ = target_slots(situations, (target,), np.array([50.0 - 1.1 * cfg.ellipse_axes[0], 0.0]), cfg)
+    assert (inside[0, 5], inside[0, 6]) == (0.0, 1.0) and (outside[0, 5], outside[0, 6]) == (1.0, 1.0)
 
 
 def _plan(mpc: MidLevelMPC, nominal, target: TargetTrack, now: float = 0.0, eta=ETA):

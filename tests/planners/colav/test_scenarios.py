@@ -27,7 +27,7 @@ CHECKS = {
     "head-on": {"no collision", "turns to starboard", "passes port to port", "readily observable"},
     "crossing from starboard (give way)": {"no collision", "turns to starboard", "passes astern", "readily observable"},
     "crossing from port (stand on)": {"no collision", "stands on", "readily observable"},
-    "overtaking": {"no collision"},
+    "overtaking": {"no collision", "keeps clear"},
     "being overtaken": {"no collision", "stands on", "readily observable"},
 }
 

@@ -1,0 +1,45 @@
+"""COLREGs collision avoidance (issue 10): the scenario table and the mid-level solve time.
+
+    python -m bench.colav
+
+Runs tests/utils/colav's suite in closed loop (ColavPlanner over the DP controller and the plant)
+and prints per scenario the least distance, the situations detected per target, the evaluator's
+verdicts and the time lost against the nominal plan; then the mid-level iteration time (all its
+homotopy steps) p50/p95/max over every solve of every scenario, wall and CPU. Paper D at its scale:
+0.60 s mean, 2.1 s max; goal here p95 < 0.2 s. On shared cores the wall time carries the load.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from planners.colav import ColavConfig, Situation
+from tests.utils.colav import SUITE, run
+from tests.utils.colreg_checks import evaluate
+
+SHORT = {Situation.HEAD_ON: "HO", Situation.GIVE_WAY: "GW", Situation.STAND_ON: "SO", Situation.OVERTAKING: "OT",
+         Situation.OVERTAKEN: "OTN", Situation.EMERGENCY: "EM", Situation.SAFE: "SF"}
+
+
+def main() -> None:
+    cfg = ColavConfig()
+    wall, cpu = [], []
+    print(f"{'scenario':<56} {'min d (m)':>9}  {'situations':<34} {'lost (s)':>8}  verdicts")
+    for scenario in SUITE:
+        result = run(scenario, cfg)
+        evaluation = evaluate(result, cfg)
+        wall += result.mid_solve_s
+        cpu += result.mid_cpu_s
+        situations = " ".join(f"{tid}:{'>'.join(SHORT[s] for s in roles)}" for tid, roles in evaluation.roles.items())
+        verdicts = ", ".join(f"{v.target} {v.check} {'ok' if v.passed else 'FAIL'}" for v in evaluation.verdicts[1:])
+        collision = "no collision ok" if evaluation.verdicts[0].passed else "COLLISION"
+        print(f"{scenario.name:<56} {evaluation.min_distance:9.1f}  {situations:<34} {evaluation.time_lost_s:8.1f}  "
+              f"{collision}; {verdicts}", flush=True)
+    for name, times in (("wall", wall), ("CPU", cpu)):
+        p50, p95 = np.percentile(times, [50, 95])
+        print(f"mid-level iteration, {name}: p50 {p50:.3f} s, p95 {p95:.3f} s, max {max(times):.3f} s over {len(times)} "
+              f"solves (Paper D: 0.60 s mean, 2.1 s max; goal p95 < 0.2 s)")
+
+
+if __name__ == "__main__":
+    main()
