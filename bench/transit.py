@@ -1,0 +1,67 @@
+"""Transit planning on the Paper H Brattøra legs: Paper F's warm-started planner against the cold-started
+OCP and the Paper C pipeline, in one run (issue 5).
+
+    python -m bench.transit
+
+Goals: each leg <= 5 s in total (thesis: 31 s), the OCP's time cut >= 80 % by the warm start (Paper C:
+84 %), energy within 2 % of the best of the three. Each solver is built on its first plan and reused after
+(CasADi builds it at its first solve), so every plan runs twice: the first time (with the build) is
+shown as "first", the table is of the second. Times are wall seconds; on a shared machine they swing
+with its load, so the CPU seconds of the second plan are shown too (the planner runs on one thread).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from maps import load_map
+from planners.transit import Pipeline, TransitProblem, plan_transit
+
+LEGS = {"transit 1": ((80.0, -10.0, -135.0), (-155.0, -430.0, 0.0)),       # Paper H Table III
+        "transit 2": ((-155.0, -430.0, 180.0), (30.0, -70.0, 45.0))}
+DEADLINE_S = 120.0
+
+
+def _problem(leg) -> TransitProblem:
+    start, goal = (np.array([n, e, math.radians(h)]) for n, e, h in leg)
+    return TransitProblem(load_map("brattora"), start, goal)
+
+
+def measure() -> list[tuple[str, str, float, float, object]]:
+    """(leg, pipeline, first plan's wall s, second plan's CPU s, second plan's result) per leg and pipeline."""
+    rows = []
+    for pipeline in Pipeline:
+        for name, leg in LEGS.items():
+            started = time.monotonic()
+            plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline)
+            first = time.monotonic() - started
+            cpu = time.process_time()
+            result = plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline)
+            rows.append((name, pipeline.value, first, time.process_time() - cpu, result))
+    return rows
+
+
+def main() -> None:
+    rows = measure()
+    print(f"{'leg':<10} {'pipeline':<8} {'status':<10} {'search s':>8} {'OCP s':>7} {'total s':>7} {'CPU s':>6} "
+          f"{'first s':>7} {'energy Wh':>9} {'duration s':>10} {'length m':>8}")
+    for name, pipeline, first, cpu, r in rows:
+        search, ocp = r.solve_times.get("search", math.nan), r.solve_times.get("ocp", math.nan)
+        duration = r.trajectory.duration_s if r else math.nan
+        length = r.trajectory.length_m if r else math.nan
+        print(f"{name:<10} {pipeline:<8} {r.status.value:<10} {search:8.2f} {ocp:7.2f} {search + ocp:7.2f} {cpu:6.2f} "
+              f"{first:7.2f} {r.energy_wh:9.2f} {duration:10.1f} {length:8.1f}")
+    for name in LEGS:
+        by = {p: r for n, p, _, _, r in rows if n == name}
+        warm, cold = by[Pipeline.PAPER_F.value], by[Pipeline.COLD.value]
+        best = min(r.energy_wh for r in by.values() if r)
+        cut = 1 - warm.solve_times["ocp"] / cold.solve_times["ocp"]
+        print(f"{name}: warm start cuts the OCP time by {100 * cut:.0f} % (goal >= 80 %); Paper F energy "
+              f"{100 * (warm.energy_wh / best - 1):+.1f} % of the best (goal <= 2 %)")
+
+
+if __name__ == "__main__":
+    main()
