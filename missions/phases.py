@@ -11,7 +11,6 @@ Actions are Paper H Table II's.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -227,18 +226,18 @@ class Connect(DockingPhase):
         self.timeout_s = config.PHASE_TIMEOUT_S["connect"]
 
     def _check(self, ctx: Context) -> Refusal | None:
-        trajectory = ctx.plans.get(self.transit.state)
-        if trajectory is None:
+        if self.transit.state not in ctx.plans:
             return Refusal(f"Connect: the {self.transit.name} plan it joins is not ready.")
-        along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(trajectory.eta[:, :2], axis=0).T))])
-        k = min(int(np.searchsorted(along, config.JOIN_AHEAD_M)), len(along) - 1)
-        self.join_t = float(trajectory.t[k])
-        eta = trajectory.eta[k]
-        self.goal = np.array([eta[0], eta[1], wrap_angle(eta[2])])
         return None
 
     def _enter(self, ctx: Context) -> None:
-        ctx.joins[self.transit.state] = self.join_t
+        """Join JOIN_AHEAD_M along the transit trajectory: dock there, then Transit starts from that instant."""
+        trajectory = ctx.plans[self.transit.state]
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(trajectory.eta[:, :2], axis=0).T))])
+        k = min(int(np.searchsorted(along, config.JOIN_AHEAD_M)), len(along) - 1)
+        ctx.joins[self.transit.state] = float(trajectory.t[k])
+        north, east, psi = trajectory.eta[k]
+        self.goal = np.array([north, east, wrap_angle(psi)])
         super()._enter(ctx)
 
 

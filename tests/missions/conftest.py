@@ -6,7 +6,6 @@ import pytest
 
 from bus.session import Bus
 from maps.loader import load_map
-from missions.trials import DOCK, START, TRANSIT, UNDOCK  # noqa: F401 - Paper H Table III, for the tests here
 from sim.wind import WindSettings
 from tests.utils.harness import Harness
 from tests.utils.network import loopback_endpoint, peer_config

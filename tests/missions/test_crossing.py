@@ -7,7 +7,8 @@ import math
 
 import pytest
 
-from tests.missions.conftest import DOCK, START, TRANSIT, UNDOCK, WIND_3, open_harness
+from missions.trials import DOCK, START, TRANSIT, UNDOCK
+from tests.missions.conftest import WIND_3, open_harness
 from tests.utils.harness import V
 from vessel.angles import wrap_angle
 

@@ -9,7 +9,7 @@ from shapely.geometry import Point
 
 from missions.config import UNDOCK_CLEARANCE_M
 from missions.legs import LegKind, crossing_legs, to_berth_poses
-from tests.missions.conftest import DOCK, TRANSIT, UNDOCK
+from missions.trials import DOCK, TRANSIT, UNDOCK
 
 
 @pytest.mark.parametrize("start, goal", [("ravnkloa", "fosenkaia"), ("fosenkaia", "ravnkloa")])

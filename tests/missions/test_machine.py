@@ -12,8 +12,8 @@ import pytest
 from missions.legs import crossing_legs, waypoint_legs
 from missions.machine import all_transitions, mission_states, mission_transitions
 from planners.types import PlanStatus
-from tests.missions.conftest import (DOCK, RIVER_DOCK, RIVER_START, RIVER_TRANSIT, RIVER_UNDOCK, TRANSIT,
-                                     UNDOCK)
+from missions.trials import DOCK, TRANSIT, UNDOCK
+from tests.missions.conftest import RIVER_DOCK, RIVER_START, RIVER_TRANSIT, RIVER_UNDOCK
 from tests.utils.kinematic import KinematicVessel
 from tests.utils.planners import FakeTransit, failing_transit, fake_planners
 
