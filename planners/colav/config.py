@@ -127,6 +127,7 @@ class ShortTermConfig:
     w_course: float = 5.0                    # Choice: per rad of course change from the previous choice (anti-chatter)
     w_speed: float = 5.0                     # Choice: per m/s of speed change from the previous choice
     w_port: float = 10.0                     # Choice: per rad of port turn while a target is HO, GW or SO (Rules 14, 15, 17(c))
+    land_margin: float = 3.0                 # m, Choice: a candidate's centre keeps this far from land (half milliAmpere's length and 0.5 m)
 
 
 SAFETY_RADIUS_M = 10.0

@@ -1,6 +1,6 @@
 """Paper D's hybrid collision avoidance below a nominal transit trajectory: the API a transit phase calls.
 
-    ColavPlanner(cfg).step(now, own_eta, own_nu, nominal, targets) -> ColavResult
+    ColavPlanner(cfg, water).step(now, own_eta, own_nu, nominal, targets) -> ColavResult
 
 Call it at any rate (the DP's 10 Hz is fine): each call classifies every target (Paper D §4.2) and
 runs the short-term layer when its period is due, the mid-level MPC when its period is due or a
@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from shapely.geometry import MultiPolygon, Polygon
 
 from planners.colav.config import ColavConfig
 from planners.colav.midlevel import MidLevelMPC
@@ -28,11 +29,12 @@ from vessel.angles import wrap_angle
 
 
 class ColavPlanner:
-    def __init__(self, cfg: ColavConfig = ColavConfig()):
+    def __init__(self, cfg: ColavConfig = ColavConfig(), water: Polygon | MultiPolygon | None = None):
+        """water: where the vessel may go (HarbourMap.water), for the short-term layer; None: open water."""
         self.cfg = cfg
         self.tracker = SituationTracker(cfg.classifier)
         self.mid = MidLevelMPC(cfg.mid)
-        self.short = ShortTermLayer(cfg.short, cfg.safety_radius_m)
+        self.short = ShortTermLayer(cfg.short, cfg.safety_radius_m, water)
         self.trajectory: Trajectory | None = None
         self.situations: tuple[TargetSituation, ...] = ()
         self._short_at = -math.inf

@@ -1,7 +1,7 @@
 """The short-term layer: a finite-candidate search in the manner of BC-MPC (Paper D §5; Eriksen et al.
 2019), which always returns a manoeuvre.
 
-    ShortTermLayer(cfg, safety_radius).choose(now, eta, start, mid, targets, situations) -> Choice
+    ShortTermLayer(cfg, safety_radius, water).choose(now, eta, start, mid, targets, situations) -> Choice
 
 The candidates branch from the reference the controller is tracking now (course, speed: §5's
 continuity), at the vessel's position: every course change of cfg.course_changes (zero among them)
@@ -19,6 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
 
 from planners.colav.config import ShortTermConfig
 from planners.colav.reference import kinematic_trajectory
@@ -48,8 +50,15 @@ class Start:
 
 
 class ShortTermLayer:
-    def __init__(self, cfg: ShortTermConfig, safety_radius: float):
+    """`water`, if given, is where the vessel may go (e.g. HarbourMap.water); a candidate that leaves
+    it, shrunk by cfg.land_margin, costs as much as a collision (the role of BC-MPC's static-obstacle
+    grid, Paper D §5; the mid-level knows no land, so this is the one guard against it)."""
+
+    def __init__(self, cfg: ShortTermConfig, safety_radius: float, water: Polygon | MultiPolygon | None = None):
         self.cfg, self.safety_radius = cfg, safety_radius
+        self._water = None if water is None else water.buffer(-cfg.land_margin)
+        if self._water is not None:
+            shapely.prepare(self._water)
         self.tau = np.arange(0.0, cfg.horizon_s + cfg.sample_s / 2, cfg.sample_s)
         self._previous: tuple[float, float] | None = None  # the last branch's final course and speed
 
@@ -72,6 +81,9 @@ class ShortTermLayer:
         cost = self.cfg.w_align * np.mean(np.linalg.norm(paths - planned[None], axis=2), axis=1)
         avoid, clearance = self._avoidance(now, paths, targets, situations)
         cost += avoid
+        if self._water is not None:
+            aground = ~shapely.contains_xy(self._water, paths[..., 0], paths[..., 1])
+            cost += cfg.w_collision * np.mean(aground, axis=1) + np.where(aground.any(axis=1), cfg.w_collision, 0.0)
         final_course = np.concatenate([[mid.eta[-1, 2]], chi[:, -1]])
         final_speed = np.concatenate([[mid_speed], speeds])
         if self._previous is not None:

@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+import shapely
+from shapely.geometry import box
 
 from planners.colav.config import SAFETY_RADIUS_M, ShortTermConfig
 from planners.colav.reference import kinematic_trajectory
@@ -69,3 +71,13 @@ def test_the_transitional_cost_keeps_the_last_branch(straight):
     assert not first.follows_mid and not second.follows_mid
     # the same final course: the branch carries on, it is not swapped for a near-equal one
     assert point.eta[2] + second.course_change == pytest.approx(START.course + first.course_change, abs=math.radians(15))
+
+
+def test_a_branch_that_would_run_aground_loses_to_one_that_stays_in_water(straight):
+    water = box(-200.0, -200.0, 400.0, 400.0).difference(box(20.0, -100.0, 60.0, 8.0))  # a pier ahead, to port
+    target = TargetTrack("em", 80.0, 0.0, math.pi, 1.5)
+    layer = ShortTermLayer(ShortTermConfig(), SAFETY_RADIUS_M, water)
+    choice = layer.choose(0.0, ETA, START, straight, (target,), _as(target, Situation.EMERGENCY))
+    assert not choice.follows_mid  # the plan runs into the pier
+    margin = water.buffer(-ShortTermConfig().land_margin)
+    assert shapely.contains_xy(margin, choice.trajectory.eta[:, 0], choice.trajectory.eta[:, 1]).all()
