@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 
@@ -37,3 +38,17 @@ def traffic_segments() -> np.ndarray:
 
 def harbour():
     return load_map("brattora")
+
+
+def timed(call) -> tuple[float, float]:
+    """Wall and CPU seconds of one call; CPU time is what the call costs on a machine others also use."""
+    wall, cpu = time.perf_counter(), time.process_time()
+    call()
+    return time.perf_counter() - wall, time.process_time() - cpu
+
+
+def report(name: str, seconds: np.ndarray, goal_ms: float) -> None:
+    """p50 and p99 of (n, 2) [wall, cpu] seconds."""
+    ms = seconds * 1e3
+    wall, cpu = (f"p50 {np.percentile(x, 50):6.2f} ms  p99 {np.percentile(x, 99):6.2f} ms" for x in ms.T)
+    print(f"{name}: wall {wall}   cpu {cpu}   ({len(ms)} calls, goal < {goal_ms:g} ms)")

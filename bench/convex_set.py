@@ -10,11 +10,9 @@ planner does at every replan.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
-from bench._harbour import etas, harbour, split_edges, traffic_segments
+from bench._harbour import etas, harbour, report, split_edges, timed, traffic_segments
 from planners.convex_set import K_DOCKING, K_TRANSIT, convex_set
 from sim.lidar import Lidar, LidarConfig
 
@@ -29,19 +27,14 @@ def measure(k: int) -> np.ndarray:
     for eta in etas():
         scan = lidar.scan(eta, world, rng)
         points = np.resize(scan.points_ned, (LIDAR_POINTS, 2))  # returns cycled to exactly 5,000
-        for _ in range(REPEATS):
-            t0 = time.perf_counter()
-            convex_set(eta[:2], edges, points, k=k)
-            seconds.append(time.perf_counter() - t0)
+        seconds += [timed(lambda: convex_set(eta[:2], edges, points, k=k)) for _ in range(REPEATS)]
     return np.asarray(seconds)
 
 
 def main() -> None:
     print(f"{MAP_EDGES} map edges + {LIDAR_POINTS} lidar points")
     for name, k in (("docking K=8", K_DOCKING), ("transit K=12", K_TRANSIT)):
-        ms = measure(k) * 1e3
-        print(f"{name:>13}: p50 {np.percentile(ms, 50):5.2f} ms   p99 {np.percentile(ms, 99):5.2f} ms   "
-              f"max {ms.max():6.2f} ms   ({ms.size} calls, goal < 5 ms)")
+        report(f"{name:>12}", measure(k), goal_ms=5)
 
 
 if __name__ == "__main__":

@@ -8,11 +8,9 @@ against the same coast cut into 2,000 edges.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
-from bench._harbour import etas, harbour, split_edges, traffic_segments
+from bench._harbour import etas, harbour, report, split_edges, timed, traffic_segments
 from sim.lidar import Lidar
 
 REPEATS = 200
@@ -21,10 +19,7 @@ REPEATS = 200
 def measure(segments: np.ndarray) -> np.ndarray:
     lidar, rng, seconds = Lidar(), np.random.default_rng(0), []
     for eta in etas():
-        for _ in range(REPEATS):
-            t0 = time.perf_counter()
-            lidar.scan(eta, segments, rng)
-            seconds.append(time.perf_counter() - t0)
+        seconds += [timed(lambda: lidar.scan(eta, segments, rng)) for _ in range(REPEATS)]
     return np.asarray(seconds)
 
 
@@ -32,9 +27,7 @@ def main() -> None:
     coast = harbour().land_edges
     for name, segments in (("map coast", coast), ("2,000 edges", split_edges(coast, 2000))):
         segments = np.concatenate([segments, traffic_segments()])
-        ms = measure(segments) * 1e3
-        print(f"{name:>11} ({len(segments):4d} segments): p50 {np.percentile(ms, 50):5.2f} ms   "
-              f"p99 {np.percentile(ms, 99):5.2f} ms   ({ms.size} scans, goal < 2 ms)")
+        report(f"{name:>11} ({len(segments):4d} segments)", measure(segments), goal_ms=2)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,8 @@ from vessel.footprint import footprint_ned
 coordinate = st.integers(-60_000, 60_000).map(lambda mm: mm / 1000)  # mm grid: ties and collinearity
 obstacle_segments = arrays(float, st.tuples(st.integers(0, 25), st.just(2), st.just(2)), elements=coordinate)
 obstacle_points = arrays(float, st.tuples(st.integers(0, 40), st.just(2)), elements=coordinate)
+few_segments = arrays(float, st.tuples(st.integers(0, 10), st.just(2), st.just(2)), elements=coordinate)
+few_points = arrays(float, st.tuples(st.integers(0, 15), st.just(2)), elements=coordinate)
 seeds = arrays(float, 2, elements=st.integers(-10_000, 10_000).map(lambda mm: mm / 1000))
 
 
@@ -64,7 +66,7 @@ def test_full_set_holds_its_seed_and_excludes_every_obstacle(seed, segments, poi
 
 
 @settings(deadline=None)
-@given(seed=seeds, segments=obstacle_segments, points=obstacle_points)
+@given(seed=seeds, segments=few_segments, points=few_points)  # the oracle is O(rows^2) polygon clips
 def test_kept_rows_are_exactly_the_non_redundant_ones(seed, segments, points):
     assume(_clear_of_seed(seed, segments, points))
     A, b = _all_rows(seed, segments, points)
