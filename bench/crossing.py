@@ -1,7 +1,11 @@
 """A full Paper H crossing at Brattøra as fast as the computation allows, with the real planners
 (Paper F's transit planner, Paper G's docking MPC), the DP node and the simulator in lockstep.
 
-    python -m bench.crossing
+    python -m bench.crossing [--transit stand-in]
+
+`--transit stand-in` swaps Paper F's planner for the tests' stand-in (tests/utils/planners.py:
+shortest path clear of land, minimum-jerk straights, turns on the spot), to time the rest of the
+crossing while the transit planner is slower than its deadline.
 
 Prints wall time, sim duration, energy, distance, per-phase durations and planning figures beside
 the thesis's: Paper F planned 52 Wh per transit leg (simulation) and measured 245 Wh at sea; Paper H
@@ -10,16 +14,19 @@ gives no durations (the trial lasted over 660 s, its Fig. 7).
 
 from __future__ import annotations
 
+import argparse
 import math
 import time
+from dataclasses import replace
 
 from bus.session import Bus
 from maps.loader import load_map
-from missions.planning import default_planners
+from missions.planning import Planners, default_planners
 from missions.trials import DOCK, START, TRANSIT, UNDOCK
 from sim.wind import WindSettings
 from tests.utils.harness import V, Harness
 from tests.utils.network import loopback_endpoint, peer_config
+from tests.utils.planners import FakeTransit
 from vessel.angles import wrap_angle
 
 WIND = WindSettings(speed=3.0, from_angle=math.radians(45.0))
@@ -28,10 +35,18 @@ LIMIT_S = 3600.0
 PAPER_F_PLANNED_WH, PAPER_F_MEASURED_WH = 52.0, 245.0
 
 
-def main() -> None:
+def planners_for(harbour, transit: str) -> Planners:
+    real = default_planners(harbour)
+    return real if transit == "paper-f" else replace(real, transit=FakeTransit(harbour))
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m bench.crossing", description=__doc__.splitlines()[0])
+    parser.add_argument("--transit", choices=["paper-f", "stand-in"], default="paper-f")
+    args = parser.parse_args(argv)
     harbour = load_map("brattora")
     with Bus(peer_config(listen=loopback_endpoint())) as bus:
-        harness = Harness(bus, harbour, default_planners(harbour), START, wind=WIND)
+        harness = Harness(bus, harbour, planners_for(harbour, args.transit), START, wind=WIND)
         harness.run_for(SETTLE_S)
         mission = harness.runner.create_crossing(V, UNDOCK, TRANSIT, DOCK)
         wall = time.perf_counter()
@@ -41,7 +56,8 @@ def main() -> None:
         wall = time.perf_counter() - wall
         metrics, nav = harness.runner.metrics(mission.id), harness.navs[-1]
         harness.close()
-    print(f"Paper H crossing, Brattøra, wind {WIND.speed:g} m/s from 45 deg: {mission.state}"
+    print(f"Paper H crossing, Brattøra, wind {WIND.speed:g} m/s from 45 deg, transit planner {args.transit}, "
+          f"docking: Paper G MPC: {mission.state}"
           + (f" ({mission.error})" if mission.error else ""))
     print(f"  wall time        {wall:8.1f} s    ({metrics.elapsed_s / wall:.0f}x real time)")
     print(f"  sim duration     {metrics.elapsed_s:8.1f} s    (Paper H: no total given; > 660 s, Fig. 7)")

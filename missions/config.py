@@ -37,9 +37,10 @@ TRANSIT_DEADLINE_S = 60.0
 """Choice: wall seconds the transit planner is given: about twice Paper F's 31 s (issue 5 aims at
 <= 5 s per Brattøra leg; on a loaded 2-core machine a leg has taken close to a minute)."""
 
-DOCKING_DEADLINE_S = 10.0
-"""Choice: wall seconds one docking replan may take before it counts as a timeout (the planner's
-own Ipopt limit is 5 s, planners/docking/config.py)."""
+DOCKING_DEADLINE_S = 30.0
+"""Choice: wall seconds one docking replan may take before it counts as a timeout. The planner's own
+Ipopt limit is 5 s of CPU (planners/docking/config.py); the first replan also builds the solver,
+which has taken 8 s of wall time on a loaded 2-core machine."""
 
 PLANNER_GRACE_S = 5.0
 """Choice: wall seconds past its deadline after which a planner that has not answered is taken
@@ -54,8 +55,12 @@ DOCKING_FAILURES_MAX = 3
 the phase fails."""
 
 BLOCKED_AFTER = 2
-"""Choice: consecutive docking replans that cannot reach the undock pose (goal invalid, or a plan
-that stops short) after which Undock takes Paper H Fig. 8's alternative branch."""
+"""Choice: consecutive docking replans that cannot reach the undock pose (the goal refused, or a plan
+that stops short while the vessel gets no nearer) after which Undock takes Paper H Fig. 8's branch."""
+
+BLOCKED_PROGRESS_M = 1.0
+"""Choice: a replan that stops short of the goal is progress if the vessel came this much nearer
+since the last one (the MPC's convex set often does not reach a far goal yet)."""
 
 JOIN_AHEAD_M = 30.0
 """Choice: Fig. 8's connection joins the transit trajectory this far along it from its start."""

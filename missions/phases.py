@@ -11,6 +11,7 @@ Actions are Paper H Table II's.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -29,7 +30,6 @@ from vessel.angles import wrap_angle
 from vessel.footprint import footprint_ned
 
 TRANSIENT = (PlanStatus.TIMEOUT, PlanStatus.CRASH)
-UNREACHABLE = (PlanStatus.INVALID_GOAL, PlanStatus.APPROXIMATE)
 
 
 @dataclass(frozen=True)
@@ -167,6 +167,8 @@ class DockingPhase(Phase):
         self.failures = self.unreachable = 0
         self.stale = False
         self.job: Job | None = None
+        self.asked: Job | None = None
+        self.distance = math.inf  # to the goal at the last replan, for Fig. 8's "cannot reach"
         self._replan(ctx)
 
     def _replan(self, ctx: Context) -> None:
@@ -177,6 +179,7 @@ class DockingPhase(Phase):
                 self.session = make(goal)
             return self.session.replan(now, eta, nu, points)
 
+        self.replan_eta = eta
         self.job = ctx.worker.submit("docking", replan, now, config.DOCKING_DEADLINE_S)
 
     def pause(self, paused_s: float) -> None:
@@ -188,7 +191,7 @@ class DockingPhase(Phase):
         step = self._take(result) if result is not None else Step()
         if step.trigger in ("fail", "blocked"):
             return step
-        if self.job is None and (self.stale or self.session is None or self.session.due(ctx.now)):
+        if self._may_replan() and (self.stale or self.session is None or self.session.due(ctx.now)):
             if self.stale:
                 self.hold = Setpoint.hold(ctx.eta)
             self._replan(ctx)
@@ -198,11 +201,19 @@ class DockingPhase(Phase):
             return Step(setpoint, trigger="arrived")
         return Step(setpoint, trigger=step.trigger, event=step.event)
 
+    def _may_replan(self) -> bool:
+        """Taken, and its worker free: a planner that overran its deadline is not asked again meanwhile."""
+        return self.job is None and (self.asked is None or self.asked.future.done())
+
     def _take(self, result: PlanResult) -> Step:
         """A replan's outcome (Paper G: a failed solve keeps the previous plan in use)."""
-        self.job = None
+        self.asked, self.job = self.job, None
         first = self.trajectory is None
-        self.unreachable = self.unreachable + 1 if result.status in UNREACHABLE else 0
+        distance = math.hypot(*(self.replan_eta[:2] - self.goal[:2]))
+        # Cannot reach: the goal is refused, or plans stop short while the vessel gets no nearer.
+        stuck = result.status is PlanStatus.APPROXIMATE and self.distance - distance < config.BLOCKED_PROGRESS_M
+        self.distance = distance
+        self.unreachable = self.unreachable + 1 if result.status is PlanStatus.INVALID_GOAL or stuck else 0
         if self.detect_blocked and self.unreachable >= config.BLOCKED_AFTER:
             return Step(trigger="blocked", reason=f"{self.name}: the undock pose cannot be reached "
                                                   f"({result.status.value}); joining the transit trajectory.")
