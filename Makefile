@@ -3,6 +3,9 @@ PYTHON ?= python3.11
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+WEB    := frontend
+CONSOLE := $(WEB)/dist/index.html
+CHROMIUM := /usr/bin/chromium
 
 .PHONY: run test bench clean
 
@@ -14,14 +17,27 @@ $(STAMP): pyproject.toml requirements.lock
 	$(PY) -m pip install --quiet --disable-pip-version-check -c requirements.lock -e '.[test]'
 	@touch $@
 
-run: $(STAMP)
+# The console: npm installs the locked packages; the build is redone when a source is newer.
+$(WEB)/node_modules/.installed: $(WEB)/package.json $(WEB)/package-lock.json
+	cd $(WEB) && npm ci --no-audit --no-fund
+	@touch $@
+
+$(CONSOLE): $(WEB)/node_modules/.installed $(WEB)/index.html $(WEB)/vite.config.ts $(shell find $(WEB)/src -type f)
+	cd $(WEB) && npm run build
+
+# The browser tests drive Debian's chromium (never a browser download of Playwright's own).
+$(CHROMIUM):
+	apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+
+run: $(STAMP) $(CONSOLE)
 	$(PY) -m backend.run
 
-test: $(STAMP)
+test: $(STAMP) $(CONSOLE) $(CHROMIUM)
+	cd $(WEB) && npm test
 	$(PY) -m pytest
 
 bench: $(STAMP)
 	$(PY) -m bench
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis
+	rm -rf $(VENV) .pytest_cache .hypothesis $(WEB)/node_modules $(WEB)/dist

@@ -146,11 +146,20 @@ async function main(): Promise<void> {
     if (id) commands.mission(id).then((m) => id === missionId && showMission(m), () => undefined);
   }, MISSION_POLL_MS);
 
+  // State comes at 10 Hz and may come in bursts after a stall: it is drawn once per animation
+  // frame, the newest only, so the page never works for a picture nobody will see.
+  let frame = 0;
   const onState = (state: VesselState) => {
     latest = state;
+    plot.add(state);
+    if (!frame) frame = requestAnimationFrame(() => {
+      frame = 0;
+      if (latest) showState(latest);
+    });
+  };
+  const showState = (state: VesselState) => {
     own.update(fromPose(state.pose));
     follow.update(state.pose);
-    plot.add(state);
     thrusters.update(state.thrusters);
     wind.update(state.wind);
     status.showState(state);

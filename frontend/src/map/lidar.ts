@@ -55,11 +55,14 @@ export class LidarLayer {
     const pe = at(n0, e0 + PROBE_M);
     const xn = (pn.x - p0.x) / PROBE_M, yn = (pn.y - p0.y) / PROBE_M;
     const xe = (pe.x - p0.x) / PROBE_M, ye = (pe.y - p0.y) / PROBE_M;
-    ctx.fillStyle = "rgba(224, 0, 122, 0.7)";
+    // One path filled once: a fill per point costs the canvas a state change each.
+    ctx.beginPath();
     for (const [north, east] of this.points) {
       const dn = north - n0, de = east - e0;
-      ctx.fillRect(p0.x + xn * dn + xe * de - 1, p0.y + yn * dn + ye * de - 1, 2, 2);
+      ctx.rect(p0.x + xn * dn + xe * de - 1, p0.y + yn * dn + ye * de - 1, 2, 2);
     }
+    ctx.fillStyle = "rgba(224, 0, 122, 0.7)";
+    ctx.fill();
     this.drawn += 1;
   }
 }

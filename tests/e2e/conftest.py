@@ -1,0 +1,120 @@
+"""Browser end-to-end tests: the embedded default as its own process (as `make run` starts it),
+and Debian's chromium driven by Playwright (never a browser download of Playwright's own).
+Screenshots go to tests/e2e/artifacts/ for a person to look at."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import httpx
+import pytest
+from playwright.sync_api import Browser, Page, sync_playwright
+
+from tests.utils.network import free_port, loopback_endpoint
+from tests.utils.processes import ROOT, component
+from tests.utils.waiting import wait_for
+
+OPERATOR, OBSERVER = "e2e-operator", "e2e-observer"
+VESSEL = "milliampere"
+ARTIFACTS = Path(__file__).parent / "artifacts"
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--no-first-run",
+                 # The console draws with SVG and 2-D canvas, no WebGL: compositing in software without
+                 # GL paints about three times faster here than through SwiftShader's GL.
+                 "--disable-gpu"]
+VIEWPORT = {"width": 1440, "height": 900}
+TIME_SCALE = "4"
+"""Choice: the simulator runs four times real time, so a mission gets somewhere within a test."""
+
+
+class Backend:
+    def __init__(self, url: str):
+        self.url = url
+        self.api = httpx.Client(base_url=f"{url}/api/v1", headers={"Authorization": f"Bearer {OPERATOR}"}, timeout=10)
+
+    def state(self) -> dict:
+        return self.api.get(f"/vessels/{VESSEL}/state").raise_for_status().json()
+
+    def reset(self, pose: dict | None = None) -> None:
+        """Out of safe mode, with no mission running, at `pose` (default: the first berth)."""
+        state = self.state()
+        if state["mode"] == "safe":
+            self.api.post(f"/vessels/{VESSEL}/rearm").raise_for_status()
+        elif state["mode"] == "auto":
+            self.api.post(f"/missions/{state['mission']['id']}/abort").raise_for_status()
+        if pose is None:
+            first_berth = next(f for f in self.harbour()["features"] if f["properties"]["kind"] == "berth")
+            self.api.post("/sim/reset", json={"vessel": VESSEL, "berth": first_berth["properties"]["id"]}).raise_for_status()
+        else:
+            self.api.post("/sim/reset", json={"vessel": VESSEL, "pose": pose}).raise_for_status()
+
+    def map_id(self) -> str:
+        """The harbour map the backend runs."""
+        return self.api.get("/health").raise_for_status().json()["map"]
+
+    def harbour(self) -> dict:
+        return self.api.get(f"/maps/{self.map_id()}", params={"frame": "ned"}).raise_for_status().json()
+
+
+@pytest.fixture(scope="session")
+def backend(tmp_path_factory):
+    if not (ROOT / "frontend" / "dist" / "index.html").exists():
+        pytest.fail("The console is not built: `make test` builds it (cd frontend && npm ci && npm run build).")
+    port = free_port()
+    env = {"FERRY_PORT": str(port), "FERRY_ZENOH_LISTEN": loopback_endpoint(), "FERRY_TIME_SCALE": TIME_SCALE,
+           "FERRY_OPERATOR_TOKEN": OPERATOR, "FERRY_OBSERVER_TOKEN": OBSERVER, "FERRY_VISER_PORT": str(free_port()),
+           "FERRY_DATA_DIR": str(tmp_path_factory.mktemp("data")),
+           # Nobody reads the process's output pipe during the tests: per-request logging would fill it.
+           "FERRY_LOG_LEVEL": "warning"}
+    with component("backend.run", env=env):
+        server = Backend(f"http://127.0.0.1:{port}")
+
+        def up():
+            try:
+                return server.api.get(f"/vessels/{VESSEL}/state").status_code == 200
+            except httpx.TransportError:
+                return False
+
+        wait_for(up, timeout_s=60, what="the backend to serve navigation")
+        yield server
+
+
+@pytest.fixture(scope="session")
+def browser():
+    ARTIFACTS.mkdir(exist_ok=True)
+    with sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture
+def page(backend: Backend, browser: Browser) -> Page:
+    """A fresh page, the vessel back at its berth; fails the test if the page raised an error."""
+    backend.reset()
+    context = browser.new_context(viewport=VIEWPORT)
+    page = context.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    yield page
+    context.close()
+    assert not errors, f"the console raised: {errors}"
+
+
+def open_console(page: Page, backend: Backend) -> Page:
+    """The console signed in with the operator token, its map drawn and its telemetry live."""
+    page.goto(f"{backend.url}/?token={OPERATOR}")
+    page.wait_for_selector(".leaflet-overlay-pane path")
+    page.wait_for_function("document.querySelector('#link').dataset.kind === 'live'")
+    return page
+
+
+@pytest.fixture
+def console(page: Page, backend: Backend) -> Page:
+    return open_console(page, backend)
+
+
+def screenshot(page: Page, name: str) -> None:
+    page.screenshot(path=ARTIFACTS / f"{name}.png")

@@ -1,0 +1,166 @@
+"""The console in a browser against the embedded default (issue 9's "must show")."""
+
+from __future__ import annotations
+
+import math
+import re
+
+from playwright.sync_api import Page, expect
+
+from tests.e2e.conftest import OPERATOR, VESSEL, Backend, screenshot
+from tests.utils.waiting import wait_for
+
+
+def ownship_at(page: Page) -> tuple[float, float]:
+    box = page.locator(".ownship").bounding_box()
+    return box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+
+
+def screen_point(page: Page, north: float, east: float) -> tuple[float, float]:
+    """Where a NED point of the map is drawn, in page pixels."""
+    x, y = page.evaluate("""([north, east]) => {
+        const c = window.ferryConsole, ll = c.frame.toLatLon({north, east});
+        const p = c.map.latLngToContainerPoint([ll.lat, ll.lon]);
+        const box = c.map.getContainer().getBoundingClientRect();
+        return [box.left + p.x, box.top + p.y];
+    }""", [north, east])
+    return x, y
+
+
+def look_at(page: Page, north: float, east: float, zoom: float = 19) -> None:
+    """Centre the map on a NED point, still (following the vessel would move it under the mouse)."""
+    page.evaluate("""([north, east, zoom]) => {
+        const c = window.ferryConsole, ll = c.frame.toLatLon({north, east});
+        c.map.setView([ll.lat, ll.lon], zoom, {animate: false});
+    }""", [north, east, zoom])
+
+
+def ahead(pose: dict, distances: list[float]) -> list[tuple[float, float]]:
+    psi = math.radians(pose["heading_deg"])
+    return [(pose["north"] + d * math.cos(psi), pose["east"] + d * math.sin(psi)) for d in distances]
+
+
+def moved_m(backend: Backend, start: dict) -> float:
+    now = backend.state()["pose"]
+    return math.hypot(now["north"] - start["north"], now["east"] - start["east"])
+
+
+def test_console_loads_draws_the_harbour_and_the_moving_vessel(console: Page, backend: Backend):
+    assert "token" not in console.url, "the token must leave the address bar"
+    harbour = backend.harbour()
+    lands = [f for f in harbour["features"] if f["properties"]["kind"] == "land"]
+    berths = [f for f in harbour["features"] if f["properties"]["kind"] == "berth"]
+    assert console.locator(".leaflet-overlay-pane path").count() >= len(lands)
+    expect(console.locator(".berth-label")).to_have_count(len(berths))
+    expect(console.locator(".ownship")).to_be_visible()
+    expect(console.locator("#mode")).to_have_text("IDLE")
+
+    # Moved by hand (safe mode and dead-man pushes ahead), which needs no planner.
+    start = backend.state()["pose"]
+    backend.api.post(f"/vessels/{VESSEL}/safe-mode", json={"reason": "e2e: move the vessel"}).raise_for_status()
+    before = ownship_at(console)
+
+    for _ in range(120):  # pushes of 1 s of vessel time, a quarter of a second apart: at most 30 s
+        backend.api.post(f"/vessels/{VESSEL}/manual", json={"surge_n": 600, "sway_n": 0, "yaw_nm": 0, "hold_s": 1.0})
+        if moved_m(backend, start) > 3.0:
+            break
+        console.wait_for_timeout(250)
+    assert moved_m(backend, start) > 3.0, "manual pushes should have moved the vessel 3 m"
+    console.wait_for_timeout(300)  # a few state messages, so the screen has caught up
+    after = ownship_at(console)
+    assert math.dist(before, after) > 2.0, "the vessel moved, so must its drawing"
+    expect(console.locator("#mode")).to_have_text("SAFE")
+    screenshot(console, "1-harbour-and-vessel")
+
+    console.get_by_role("button", name="Follow vessel").click()
+    console.wait_for_timeout(300)
+    centre = console.evaluate("""() => {
+        const c = window.ferryConsole, ll = c.map.getCenter();
+        return c.frame.toNed({lat: ll.lat, lon: ll.lng});
+    }""")
+    assert moved_m(backend, centre) < 3.0, "following keeps the vessel in the middle of the map"
+
+
+def test_waypoints_drag_to_move_and_right_click_to_delete(console: Page, backend: Backend):
+    pose = backend.state()["pose"]
+    first, second = ahead({**pose, "heading_deg": 0.0}, [15.0, 30.0])
+    look_at(console, *first)
+    console.mouse.click(*screen_point(console, *first))
+    console.mouse.click(*screen_point(console, *second))
+    legs = console.locator("ol.waypoints li .wp-leg")
+    expect(legs.nth(1)).to_contain_text("000° · ")
+
+    # Drag the second waypoint 15 m east: its leg turns to north-east and lengthens, live.
+    marker = console.locator(".waypoint-marker").nth(1)
+    box = marker.bounding_box()
+    console.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    console.mouse.down()
+    console.mouse.move(*screen_point(console, second[0], second[1] + 15.0), steps=8)
+    console.mouse.up()
+    bearing, length = re.fullmatch(r"(\d{3})° · ([\d.]+) m", legs.nth(1).inner_text()).groups()
+    assert abs(int(bearing) - 45) <= 1 and abs(float(length) - 15 * math.sqrt(2)) <= 0.5
+    screenshot(console, "2b-waypoints-edited")
+
+    console.locator(".waypoint-marker").nth(0).click(button="right")
+    expect(console.locator("ol.waypoints li")).to_have_count(1)
+    console.get_by_role("button", name="Delete WP1").click()
+    expect(console.locator("ol.waypoints li")).to_have_count(0)
+
+
+def test_crossing_started_from_the_berth_picker_advances_the_state_panel(console: Page, backend: Backend):
+    berths = [f["properties"] for f in backend.harbour()["features"] if f["properties"]["kind"] == "berth"]
+    destination = berths[-1]
+    console.locator("select[name=berth]").select_option(destination["id"])
+    console.get_by_role("button", name="Start crossing").click()
+    # The crossing plans its transit while it undocks (Paper H): the panel lights the planning
+    # state, then the phase row moves on from Ready through Undock.
+    expect(console.locator(".planning .state[data-state=PlanTransit]")).to_have_class(re.compile("active|done"))
+    expect(console.locator(".phases .state[data-state=Undock]")).to_have_class(re.compile("active|done"), timeout=30_000)
+    expect(console.locator(".phases .state[data-state=Ready]")).to_have_class(re.compile("done"))
+    mission = backend.api.get(f"/missions/{backend.state()['mission']['id']}").json()
+    assert "Undock" in [entry["state"] for entry in mission["history"]]
+    screenshot(console, "3-crossing-state-panel")
+
+
+def test_safe_mode_needs_the_guard_then_the_api_reports_safe(console: Page, backend: Backend):
+    button = console.locator("button.safe-mode")
+    button.click()  # a click is not a hold
+    console.wait_for_timeout(1500)
+    assert backend.state()["mode"] != "safe"
+
+    box = button.bounding_box()
+    console.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    console.mouse.down()
+    console.wait_for_timeout(1500)
+    console.mouse.up()
+    wait_for(lambda: backend.state()["mode"] == "safe", timeout_s=5, what="the API to report safe mode")
+    expect(console.locator("#manual-panel")).to_be_visible()
+    expect(console.locator("#mode")).to_have_text("SAFE")
+
+    # Manual control: holding W pushes ahead; the dead-man idles the thrusters once it is let go.
+    console.keyboard.down("w")
+    wait_for(lambda: sum(th["force_n"] for th in backend.state()["thrusters"]) > 100, timeout_s=5,
+             what="thrust ahead while W is held")
+    screenshot(console, "4-safe-mode-manual")
+    console.keyboard.up("w")
+    wait_for(lambda: all(abs(th["force_n"]) < 20 for th in backend.state()["thrusters"]), timeout_s=5,
+             what="the thrusters to idle after W is let go")
+
+    rearm = console.get_by_role("button", name="Re-arm")
+    rearm.click()
+    console.get_by_role("button", name="Confirm re-arm").click()
+    wait_for(lambda: backend.state()["mode"] == "idle", timeout_s=5, what="re-arm to leave safe mode")
+
+
+def test_console_asks_for_a_token_and_refuses_a_wrong_one(backend: Backend, browser):
+    page = browser.new_page()
+    page.goto(backend.url)
+    dialog = page.locator("dialog#login")
+    expect(dialog).to_be_visible()
+    page.fill("input[name=token]", "not-the-token")
+    page.keyboard.press("Enter")
+    expect(dialog.locator(".login-reason")).to_contain_text("refused")
+    page.fill("input[name=token]", OPERATOR)
+    page.keyboard.press("Enter")
+    page.wait_for_selector(".ownship")
+    page.close()
