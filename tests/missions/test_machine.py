@@ -112,6 +112,14 @@ def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
     assert vessel.run_until(lambda: vessel.mission.state == "Transit1", 10.0)
 
 
+def test_plans_that_stop_short_while_the_vessel_closes_in_are_not_a_blocked_undock(kinematic):
+    """The real MPC answers APPROXIMATE while a far goal lies outside its convex set: progress, not Fig. 8."""
+    vessel = kinematic(docking_status=lambda goal: PlanStatus.APPROXIMATE)
+    vessel.start()
+    assert vessel.run_until(lambda: vessel.mission.state == "Transit1", 400.0)
+    assert "Connect" not in [e.state for e in vessel.mission.history]
+
+
 def test_every_declared_transition_is_taken(kinematic):
     normal = kinematic()
     assert normal.start() is None

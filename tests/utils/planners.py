@@ -105,7 +105,7 @@ def failing_transit(status: PlanStatus, message: str = "Forced to fail by the te
 
 class FakeDocking:
     """One straight minimum-jerk move from where the vessel is at the first replan; every 10 s the
-    same plan again (or, forced, a failing status)."""
+    same plan again, with the status asked for (no plan for a status that is not usable)."""
 
     def __init__(self, goal, status: PlanStatus = PlanStatus.EXACT, period_s: float = 10.0):
         self.goal, self.status, self.period_s = np.asarray(goal, float), status, period_s
@@ -117,13 +117,13 @@ class FakeDocking:
 
     def replan(self, now, eta, nu, obstacle_points) -> PlanResult:
         self.replans.append(now)
-        if self.status is not PlanStatus.EXACT:
+        if not self.status.usable:
             return PlanResult(self.status, None, message="Forced by the test.")
         if self.trajectory is None:
             goal = np.array([*self.goal[:2], eta[2] + wrap_angle(self.goal[2] - eta[2])])
             duration = max(math.dist(eta[:2], goal[:2]) / DOCKING_SPEED_M_S, abs(goal[2] - eta[2]) / YAW_RATE, 10.0)
             self.trajectory = trajectory_through([tuple(eta), tuple(goal)], [duration], t0=now)
-        return PlanResult(PlanStatus.EXACT, self.trajectory)
+        return PlanResult(self.status, self.trajectory)
 
 
 def fake_planners(harbour: HarbourMap, transit=None, docking_status=None) -> Planners:
