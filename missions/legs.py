@@ -18,7 +18,7 @@ from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
-from shapely.geometry import Point, Polygon
+from shapely.geometry import Point
 from shapely.ops import nearest_points
 
 from maps.harbour import HarbourMap
@@ -60,6 +60,11 @@ class Leg:
     @property
     def plan_state(self) -> str:
         return f"plan_{self.state}"
+
+
+def hull_in_water(harbour: HarbourMap, eta) -> bool:
+    """The whole footprint (vessel.footprint) at pose eta lies in the map's water."""
+    return harbour.is_in_water(footprint_ned(*eta))
 
 
 def crossing_legs(undock, transit, dock) -> tuple[Leg, ...]:
@@ -112,7 +117,7 @@ def _standoff(harbour: HarbourMap, berth) -> tuple[float, float]:
     for distance in np.arange(1.0, STANDOFF_MAX_M + 1.0, 1.0):
         north, east = berth.north + distance * away[0], berth.east + distance * away[1]
         clear = harbour.land.distance(Point(north, east))
-        if clear >= UNDOCK_CLEARANCE_M and harbour.water.contains(Polygon(footprint_ned(north, east, berth.psi))):
+        if clear >= UNDOCK_CLEARANCE_M and hull_in_water(harbour, (north, east, berth.psi)):
             return float(north), float(east)
     raise ValueError(f"Berth '{berth.id}' has no water {UNDOCK_CLEARANCE_M:g} m clear of land within "
                      f"{STANDOFF_MAX_M:g} m of it; give the crossing's poses explicitly.")

@@ -15,7 +15,6 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from shapely.geometry import Polygon
 
 from bus.messages import Nav
 from control.dp import Setpoint
@@ -23,11 +22,10 @@ from control.reference import PoseSequence
 from maps.harbour import HarbourMap
 from missions import config
 from missions.guards import AtRest
-from missions.legs import Leg, LegKind
+from missions.legs import Leg, LegKind, hull_in_water
 from missions.planning import Job, Planners, PlanWorker, TransitRequest
 from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
-from vessel.footprint import footprint_ned
 
 TRANSIENT = (PlanStatus.TIMEOUT, PlanStatus.CRASH)
 
@@ -74,8 +72,6 @@ class Context:
     def nav_fresh(self) -> bool:
         return self.nav is not None and self.now - self.nav.t <= config.NAV_LOST_AFTER_S
 
-    def in_water(self, eta) -> bool:
-        return self.harbour.water.contains(Polygon(footprint_ned(*eta)))
 
 
 def _setpoint(point) -> Setpoint:
@@ -154,7 +150,7 @@ class DockingPhase(Phase):
         self.tolerance = config.DOCKED if leg.kind is LegKind.DOCK else config.AT_WAYPOINT
 
     def _check(self, ctx: Context) -> Refusal | None:
-        if not ctx.in_water(self.goal):
+        if not hull_in_water(ctx.harbour, self.goal):
             what = "berth pose" if self.leg.kind is LegKind.DOCK else "undock pose"
             return Refusal(f"{self.name}: the {what} is on land or outside the map.")
         return None

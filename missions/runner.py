@@ -37,7 +37,7 @@ from bus.session import Bus
 from control.config import LOOP_PERIOD_S
 from maps.harbour import HarbourMap
 from missions import config
-from missions.legs import crossing_legs, to_berth_poses, waypoint_legs
+from missions.legs import crossing_legs, hull_in_water, to_berth_poses, waypoint_legs
 from missions.metrics import Metrics
 from missions.mission import Mission, MissionEvent
 from missions.phases import Context, Refusal
@@ -113,7 +113,7 @@ class MissionRunner:
         return self._add(vessel, "waypoints", waypoint_legs(waypoints))
 
     def _check_in_water(self, what: str, pose) -> None:
-        if not Context(self.harbour, self.planners, self.worker).in_water(pose):
+        if not hull_in_water(self.harbour, pose):
             raise ValueError(f"The {what} puts the hull on land or outside the map; move it into open water.")
 
     def _add(self, vessel: str, kind, legs) -> Mission:
