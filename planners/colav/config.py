@@ -86,6 +86,10 @@ class MidLevelConfig:
     """Choice: the homotopy steps when every target's situation is what it was at the last solve. The
     homotopy is there to let a newly constrained obstacle be passed on its better side (§4.5); a plan
     warm from the last solution is on that side already, and one step keeps the solve time low."""
+    homotopy_iterations: int = 15
+    homotopy_tol: float = 1e-4
+    """Choice: Ipopt's iteration limit and tolerance for the finite-K_ξ steps after the first, which
+    only carry the plan round the obstacle for the next; the K_ξ = ∞ step is solved to the default."""
     slack_tolerance: float = 1e-6
     """Choice: a homotopy step whose solution uses no more slack than this ends the homotopy early
     (straight to K_ξ = ∞, which then finds the same plan)."""
@@ -94,7 +98,7 @@ class MidLevelConfig:
     speed_bounds: tuple[float, float] = (0.5, 2.5)
     """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give). Choice: milliAmpere's 1-2.5 m/s
     transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
-    max_targets: int = 4
+    max_targets: int = 3
     """Choice: obstacle slots in the NLP, built once; unused slots are switched off by a parameter."""
     max_iterations: int = 100                # Choice: Ipopt's limit per homotopy step (a converging one takes 5-50)
     max_cpu_s: float = 1.0                   # Choice: Ipopt's CPU limit per homotopy step

@@ -50,6 +50,11 @@ class MidSolution:
     cost: float
     max_slack: float
 
+    @property
+    def seeds(self) -> bool:
+        """Good enough to warm-start the next homotopy step: solved, or stopped at the loose step's limit."""
+        return self.success or self.return_status == "Maximum_Iterations_Exceeded"
+
 
 class MidLevelOCP:
     def __init__(self, cfg: MidLevelConfig = MidLevelConfig()):
@@ -116,6 +121,8 @@ class MidLevelOCP:
                 "ipopt.warm_start_bound_push": cfg.warm_bound_push, "ipopt.warm_start_mult_bound_push": cfg.warm_bound_push}
         self._cold = ca.nlpsol("colav_mid_cold", "ipopt", nlp, options)
         self._warm = ca.nlpsol("colav_mid_warm", "ipopt", nlp, options | warm)
+        self._step = ca.nlpsol("colav_mid_step", "ipopt", nlp, options | warm | {
+            "ipopt.max_iter": cfg.homotopy_iterations, "ipopt.tol": cfg.homotopy_tol})
         # ---- bounds: steady-state velocities (eq. 33), ω ≥ 0 (eq. 21), ξ ≥ 0 (eq. 18)
         lb = {"X": -np.inf * np.ones((3, N + 1)), "U": np.tile([[cfg.speed_bounds[0]], [-cfg.chi_dot_max]], N),
               "omega": np.zeros((2, N)), "mu": -np.inf * np.ones((2, N)), "xi": np.zeros((M, N))}
@@ -143,7 +150,8 @@ class MidLevelOCP:
     def solve(self, params: MidParams, k_xi: float, w0: np.ndarray, warm: MidSolution | None = None) -> MidSolution:
         """One homotopy step of Paper D §4.5: K_ξ finite weighs the slack, K_ξ = ∞ fixes ξ = 0. With
         `warm` (the previous step's solution) Ipopt starts from its primal and dual point at a small
-        barrier; w0 is the primal guess otherwise."""
+        barrier, and a finite-K_ξ step is solved only loosely: it is a warm start, not a plan; w0 is the
+        primal guess otherwise."""
         N = self.cfg.steps
         p = np.concatenate([params.eta0, [params.speed0], params.reference.ravel(),
                             params.slots.ravel(), [params.stand_on_weight, 0.0 if math.isinf(k_xi) else k_xi]])
@@ -157,7 +165,7 @@ class MidLevelOCP:
         if warm is None:
             args["x0"] = np.clip(w0, self._lbw, ubw)
         else:
-            solver = self._warm
+            solver = self._warm if math.isinf(k_xi) else self._step
             args.update(x0=np.clip(warm.w, self._lbw, ubw), lam_x0=warm.lam_x, lam_g0=warm.lam_g)
         out = solver(**args)
         stats = solver.stats()

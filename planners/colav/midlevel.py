@@ -93,7 +93,7 @@ class MidLevelMPC:
             if previous is not None and previous.max_slack <= self.cfg.slack_tolerance and not math.isinf(k_xi):
                 continue  # no slack in use: a larger K_ξ would find the same plan, go to the last step
             solution = self.ocp.solve(params, k_xi, w, previous)
-            if solution.success:
+            if solution.seeds:
                 previous = solution
         # Wall time, and the CPU time that the shared cores' load does not inflate.
         times = {"mid_s": time.perf_counter() - started, "mid_cpu_s": time.process_time() - cpu}

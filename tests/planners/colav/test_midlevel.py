@@ -31,15 +31,16 @@ def _situation(tid: str, situation: Situation, distance: float = 50.0) -> Target
 
 def test_stand_on_and_emergency_targets_leave_the_constraints_for_a_stand_on_cost():
     cfg = MidLevelConfig()
-    targets = tuple(TargetTrack(i, 50.0, 0.0, 0.0, 1.0) for i in ("so", "em", "ho", "gw", "ot"))
-    situations = (_situation("so", Situation.STAND_ON), _situation("em", Situation.EMERGENCY),
-                  _situation("ho", Situation.HEAD_ON, 30.0), _situation("gw", Situation.GIVE_WAY, 40.0),
-                  _situation("ot", Situation.OVERTAKING, 60.0))
+    roles = {"so": Situation.STAND_ON, "em": Situation.EMERGENCY, "ho": Situation.HEAD_ON, "gw": Situation.GIVE_WAY,
+             "ot": Situation.OVERTAKING, "far": Situation.OVERTAKING}
+    distance = {"so": 10.0, "em": 20.0, "ho": 30.0, "gw": 40.0, "ot": 60.0, "far": 80.0}
+    targets = tuple(TargetTrack(i, distance[i], 0.0, 0.0, 1.0) for i in roles)
+    situations = tuple(_situation(i, role, distance[i]) for i, role in roles.items())
     slots, stand_on = target_slots(situations, targets, np.array([-100.0, 0.0]), cfg)
     assert stand_on == cfg.k_so + cfg.k_em
-    # nearest first: HO, GW, OT constrained; HO and GW with their potentials; the last slot unused
-    assert slots[:, 5].tolist() == [1.0, 1.0, 1.0, 0.0]
-    assert slots[:, 6].tolist() == [1.0, 0.0, 0.0, 0.0] and slots[:, 7].tolist() == [0.0, 1.0, 0.0, 0.0]
+    # the nearest constrained ones take the slots: HO, GW, OT (not the farther OT); HO and GW with their potentials
+    assert slots[:, 0].tolist() == [30.0, 40.0, 60.0] and slots[:, 5].tolist() == [1.0, 1.0, 1.0]
+    assert slots[:, 6].tolist() == [1.0, 0.0, 0.0] and slots[:, 7].tolist() == [0.0, 1.0, 0.0]
 
 
 def test_a_target_whose_ellipse_holds_the_ownship_is_not_a_constraint():
