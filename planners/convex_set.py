@@ -97,15 +97,16 @@ def _bounding(A: np.ndarray, h: np.ndarray, rows: np.ndarray, k: int | None) -> 
 def _peel(hull: np.ndarray, dual: np.ndarray) -> np.ndarray:
     """Drop repeated and clearly reflex vertices of the star-shaped polygon of dual points (in order of
     angle about the origin, which the far square keeps inside the hull): a reflex vertex is never a hull
-    vertex.
-    Nearly straight turns stay, for the LP to decide, as their sign is rounding noise; so does what is
-    left once a pass removes few, as long concave chains lose only their ends at each pass."""
+    vertex. Nearly straight turns stay, for the LP to decide, as their sign is rounding noise; so does
+    what is left once a pass removes few, as long concave chains lose only their ends at each pass."""
     while True:
         vertex = dual[hull]
-        into, out_of = vertex - np.roll(vertex, 1, axis=0), np.roll(vertex, -1, axis=0) - vertex
+        into = np.diff(vertex, axis=0, prepend=vertex[-1:])
+        out_of = np.concatenate([into[1:], into[:1]])
         turn = into[:, 0] * out_of[:, 1] - into[:, 1] * out_of[:, 0]
         repeated = (into[:, 0] == 0) & (into[:, 1] == 0)  # a copy of the point before it
-        drop = repeated | (turn < -STRAIGHT_TURN * np.hypot(*into.T) * np.hypot(*out_of.T))
+        scale_sq = np.sum(into**2, axis=1) * np.sum(out_of**2, axis=1)
+        drop = repeated | ((turn < 0) & (turn**2 > STRAIGHT_TURN**2 * scale_sq))
         hull = hull[~drop]
         if np.count_nonzero(drop) <= PEEL_UNTIL * len(hull):
             return hull
