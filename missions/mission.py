@@ -59,7 +59,7 @@ class Mission:
         self.id, self.vessel, self.kind, self.legs, self.ctx = id, vessel, kind, legs, ctx
         self.phases = phases_for(legs)
         self.active: dict[str, Phase] = {"phase": self.phases["ready"]}  # by region
-        self.history: list[HistoryEntry] = [HistoryEntry("Ready", 0.0)]
+        self.history: list[HistoryEntry] = [HistoryEntry("Ready", ctx.now)]  # created now, Ready
         self.error: str | None = None
         self.started_t: float | None = None
         self.listeners: list[Callable[["Mission", MissionEvent], None]] = []

@@ -119,7 +119,8 @@ class MissionRunner:
     def _add(self, vessel: str, kind, legs) -> Mission:
         self._vessel(vessel)
         with self._lock:
-            mission = Mission(uuid.uuid4().hex[:12], vessel, kind, legs, Context(self.harbour, self.planners, self.worker))
+            ctx = Context(self.harbour, self.planners, self.worker, now=self._now)
+            mission = Mission(uuid.uuid4().hex[:12], vessel, kind, legs, ctx)
             mission.listeners.append(self._on_mission_event)
             mission.machine.after_state_change.append(lambda _event, m=mission: self._on_mission_transition(m))
             self._missions[mission.id] = mission

@@ -1,15 +1,19 @@
 """Closed-loop crossings in the simulator at time scale 'max' (lockstep): Paper H's Brattøra trial
-with its Table III poses in 3 m/s wind, and `to_berth` crossings on Ravnkloa both ways."""
+with its Table III poses in 3 m/s wind, and `to_berth` crossings on Ravnkloa both ways, with the
+stand-in planners (tests/utils/planners.py) and, once, with Paper G's docking MPC."""
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
+from missions.planning import default_planners
 from missions.trials import DOCK, START, TRANSIT, UNDOCK
 from tests.missions.conftest import WIND_3, open_harness
 from tests.utils.harness import V
+from tests.utils.planners import FakeTransit
 from vessel.angles import wrap_angle
 
 PHASES_IN_ORDER = ["Ready", "Undock", "Transit1", "Reorient", "Transit2", "Dock", "Finished"]
@@ -73,6 +77,20 @@ def test_to_berth_crossing_on_ravnkloa(ravnkloa, harness_factory, start_berth, g
     harness.run_until(lambda: mission.terminal, limit_s=900.0)
     assert mission.state == "Finished", mission.error
     goal, nav = ravnkloa.berths[goal_berth], harness.navs[-1]
+    assert math.hypot(nav.north - goal.north, nav.east - goal.east) <= 0.3
+    assert math.degrees(abs(wrap_angle(nav.psi - goal.psi))) <= 3.0
+    assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
+
+
+def test_to_berth_crossing_with_paper_g_docking_mpc(ravnkloa, harness_factory):
+    """The real docking planner (planners.docking) undocks and docks; the transit is the stand-in's."""
+    planners = replace(default_planners(ravnkloa), transit=FakeTransit(ravnkloa))
+    harness = harness_factory(ravnkloa, ravnkloa.berths["ravnkloa"].eta, planners)
+    mission = harness.runner.create_to_berth(V, "fosenkaia")
+    assert harness.runner.start(mission.id) is None
+    harness.run_until(lambda: mission.terminal, limit_s=900.0)
+    assert mission.state == "Finished", mission.error
+    goal, nav = ravnkloa.berths["fosenkaia"], harness.navs[-1]
     assert math.hypot(nav.north - goal.north, nav.east - goal.east) <= 0.3
     assert math.degrees(abs(wrap_angle(nav.psi - goal.psi))) <= 3.0
     assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
