@@ -18,7 +18,7 @@ from backend.db import Database, database_url
 from backend.telemetry import Telemetry
 from backend.view3d import View3D
 from backend.api.schemas import VesselState
-from backend.views import target_public, vessel_state
+from backend.views import mission_public, target_public, vessel_state
 from bus import keys
 from bus.messages import SimReply, SimRequest
 from bus.session import Bus, BusConfig
@@ -58,6 +58,8 @@ class Services:
     """Missions kept in the database and recorded to MCAP, beyond the runner's memory."""
     states: dict[str, VesselState] = field(default_factory=dict)
     """The latest public state per vessel, made once per navigation message."""
+    _plans_sent: dict[str, object] = field(default_factory=dict)
+    """The plan last sent to clients, per vessel: a plan goes out once, when it is new."""
 
     @classmethod
     def open(cls, settings: Settings, bus_config: BusConfig | None = None) -> "Services":
@@ -69,6 +71,7 @@ class Services:
                        Broadcaster(asyncio.get_running_loop()), db)
         services.runner = MissionRunner(bus, harbour, default_planners(harbour), settings.vessels)
         services.archive = MissionArchive(db, bus, services.runner, settings.vessels, settings.data_dir)
+        services.runner.on_transition.append(services._announce)
         services.telemetry.listeners += [services._broadcast, services._persist]
         if settings.viser_port:
             services.view3d = View3D(harbour, settings.host, settings.viser_port)
@@ -90,11 +93,28 @@ class Services:
         """Where vessels start: the map's first berth (Brattøra: Paper H's start pose)."""
         return next(iter(self.harbour.berths.values()))
 
+    def _announce(self, mission) -> None:
+        """A mission's document, and its plan when that is new, to the vessel's WebSocket clients."""
+        now = mission.ctx.now
+        document = mission_public(mission, self.runner)
+        self.broadcaster.publish(mission.vessel, json.dumps({"type": "mission", "t": now,
+                                                             **document.model_dump(mode="json")}))
+        if mission.plan is not None and self._plans_sent.get(mission.vessel) is not mission.plan:
+            self._plans_sent[mission.vessel] = mission.plan
+            self.broadcaster.publish(mission.vessel, json.dumps({"type": "plan", "t": now,
+                                                                 **document.plan.model_dump(mode="json")}))
+            if self.view3d is not None:
+                self.view3d.draw_plan(mission.vessel, mission.plan.eta[:, :2])
+
     def _broadcast(self, vessel: str, kind: str, message) -> None:
-        """Each nav message makes the vessel's public state once, for every reader and client."""
+        """Each nav message makes the vessel's public state once, for every reader and client; once
+        a second it also refreshes a running mission's document (its metrics move continuously)."""
         if kind == "nav":
             state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour, self.runner)
             payload = {"type": "state", **state.model_dump(mode="json")}
+            mission = self.runner.current(vessel)
+            if mission is not None and mission.running and round(message.t * 10) % 10 == 0:
+                self._announce(mission)
         elif kind == "traffic":
             payload = {"type": "traffic", "t": message.t,
                        "targets": [target_public(t).model_dump(mode="json") for t in message.targets]}

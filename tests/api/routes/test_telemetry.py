@@ -11,6 +11,8 @@ from backend.broadcast import CLIENT_QUEUE, DROP_LIMIT, Broadcaster
 from bus import keys
 from bus.messages import Event
 from tests.api.conftest import OBSERVER, embedded
+from tests.utils.planners import fake_planners
+from tests.utils.waiting import wait_for
 
 
 @pytest.fixture
@@ -82,3 +84,21 @@ def test_lidar_reaches_the_stream_decimated(client):
     assert len(message["points"]) > 50 and len(message["points"][0]) == 2  # the quay beside the berth
     between = kinds[kinds.index("lidar") + 1:-1]
     assert between.count("state") >= 4  # about one scan in five reaches the browser
+
+
+def test_missions_and_their_plans_reach_the_stream(client, operator):
+    services = client.app.state.services
+    services.runner.planners = fake_planners(services.harbour)
+    wait_for(lambda: services.runner.nav("milliampere") is not None, what="navigation at the runner")
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        created = client.post("/api/v1/missions", json={"vessel": "milliampere", "kind": "crossing",
+                                                        "to_berth": "breakwater_quay"}, headers=operator).json()
+        client.post(f"/api/v1/missions/{created['id']}/start", headers=operator)
+        seen: dict[str, dict] = {}
+        for _ in range(600):
+            message = json.loads(ws.receive_text())
+            seen.setdefault(message["type"], message)
+            if {"mission", "plan"} <= set(seen):
+                break
+    assert seen["mission"]["id"] == created["id"] and seen["mission"]["state"] in ("Undock", "Ready")
+    assert len(seen["plan"]["points"]) > 2 and seen["plan"]["status"]
