@@ -36,6 +36,10 @@ def seconds(paper_s: float) -> float:
     return paper_s * TIME_SCALE
 
 
+MAX_SPEED = 2.5
+"""m/s, the fastest plan either layer makes: milliAmpere's top transit speed (issue 10: 1-2.5 m/s)."""
+
+
 # ---- situation classifier (Paper D §4.2, Table 2)
 
 @dataclass(frozen=True)
@@ -70,7 +74,11 @@ class MidLevelConfig:
     a_u_dot: float = 8.0 / ACCELERATION_SCALE**2        # s⁴/m², Paper B eq. (26) a_U̇ (Paper D gives none)
     b_u_dot: float = 2.5e-4 * ACCELERATION_SCALE**2     # m²/s⁴, Paper B b_U̇
     a_chi_dot: float = 112.0 / RATE_SCALE**2            # s², Paper B a_χ̇
-    b_chi_dot: float = 1.875e-4 * RATE_SCALE**2         # 1/s², Paper B b_χ̇: 3.1 deg/s characteristic rate here
+    b_chi_dot: float = 4 * 1.875e-4 * RATE_SCALE**2     # 1/s², Paper B b_χ̇ scaled, times 4
+    """Choice: Paper B's b_χ̇ at our time scale puts the characteristic rate √b at 3.1 deg/s; with it
+    the head-on turns stayed at 13-17 deg, short of readily observable (tests/planners/colav), the slow
+    course change Paper D §6.2 itself calls a tuning issue. Four times it, √b = 6.3 deg/s (about
+    chi_dot_max), gave 20-22 deg turns and wider passes."""
     u_dot_max: float = 0.2                   # m/s², normalises q_U̇ (Paper B eq. 26). Choice: milliAmpere's planned acceleration
     chi_dot_max: float = math.radians(6.0)   # rad/s, normalises q_χ̇ and bounds r. Choice: a brisk turn for milliAmpere
     k_ho: float = 40.0                       # Table 2
@@ -95,7 +103,7 @@ class MidLevelConfig:
     (straight to K_ξ = ∞, which then finds the same plan)."""
     ellipse_axes: tuple[float, float] = (metres(600.0), metres(225.0))  # m, [x_a, y_a] of a moving obstacle, §6.1
     ellipse_eps: float = 1e-2                # ε of eq. (4), absent from Paper D. Choice
-    speed_bounds: tuple[float, float] = (0.5, 2.5)
+    speed_bounds: tuple[float, float] = (0.5, MAX_SPEED)
     """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give). Choice: milliAmpere's 1-2.5 m/s
     transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
     max_targets: int = 3
@@ -119,7 +127,7 @@ class ShortTermConfig:
     """Fractions of the current reference speed (BC-MPC's U̇ samples, 1.0 = keep it). Choice."""
     turn_rate: float = math.radians(8.0)     # rad/s, how fast a branch turns. Choice, within milliAmpere's ability
     acceleration: float = 0.3                # m/s², how fast a branch changes speed. Choice
-    max_speed: float = 2.5                   # m/s, as the mid-level's bound
+    max_speed: float = MAX_SPEED
     domain: tuple[float, float, float, float] = (metres(500.0), metres(150.0), metres(250.0), metres(150.0))
     """m, the COLREGs-shaped domain about a target in its own frame: [ahead, astern, starboard, port]
     (BC-MPC's non-symmetric domain, Paper D §5, "a smaller clearance when passing behind"). Choice of

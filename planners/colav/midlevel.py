@@ -49,11 +49,11 @@ def target_slots(situations: tuple[TargetSituation, ...], targets: tuple[TargetT
     stand_on = 0.0
     ranked = sorted(situations, key=lambda s: s.distance)
     for s in ranked:
-        if s.situation is Situation.STAND_ON or s.situation is Situation.OVERTAKEN:
+        if s.situation.stands_on:
             stand_on += cfg.k_so
         elif s.situation is Situation.EMERGENCY:
             stand_on += cfg.k_em
-    constrained = [s for s in ranked if not s.situation.stands_on][:cfg.max_targets]
+    constrained = [s for s in ranked if not s.situation.unconstrained][:cfg.max_targets]
     for i, s in enumerate(constrained):
         t = by_id[s.id]
         inside = log_ellipse(own[0], own[1], t.north, t.east, cfg.ellipse_axes, t.course, cfg.ellipse_eps) > 0.0

@@ -108,7 +108,7 @@ class ShortTermLayer:
         """Per candidate: the domain and collision costs, and the least centre distance."""
         cfg = self.cfg
         ahead, astern, starboard, port = cfg.domain
-        kept_clear = {s.id for s in situations if s.situation not in (Situation.STAND_ON, Situation.OVERTAKEN)}
+        kept_clear = {s.id for s in situations if not s.situation.stands_on}
         cost = np.zeros(len(paths))
         clearance = np.full(len(paths), np.inf)
         for target in targets:

@@ -64,8 +64,14 @@ class Situation(enum.Enum):
 
     @property
     def stands_on(self) -> bool:
-        """Ownship keeps course and speed: the mid-level drops the target from its constraints (Paper D §4.2)."""
-        return self in (Situation.STAND_ON, Situation.OVERTAKEN, Situation.EMERGENCY)
+        """Ownship keeps course and speed for this target (Rule 17 first part)."""
+        return self in (Situation.STAND_ON, Situation.OVERTAKEN)
+
+    @property
+    def unconstrained(self) -> bool:
+        """The mid-level drops the target from its constraints and weighs a stand-on cost instead
+        (Paper D §4.2: SO and EM), leaving an emergency to the short-term layer."""
+        return self.stands_on or self is Situation.EMERGENCY
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 simulator plant at 10 Hz, against sim.traffic targets (which never give way unless scripted to).
 
     Scenario(name, targets, duration_s)          own ship from [0, 0] northwards at NOMINAL_SPEED
-    on_collision_course(id, t_e, relative_course_deg, speed, offset_m, turn) -> Target
+    on_collision_course(tid, t_e, relative_course_deg, speed, offset_m, turn) -> Target
     SUITE                                        the parametric suite of issue 10
     run(scenario) -> Run                         tracks, situations, solve times, time lost
 
@@ -46,7 +46,7 @@ class Scenario:
         return kinematic_trajectory(t, NOMINAL_SPEED * t, zero, zero, zero + NOMINAL_SPEED, zero)
 
 
-def on_collision_course(id: str, t_e: float, relative_course_deg: float, speed: float, offset_m: float = 0.0,
+def on_collision_course(tid: str, t_e: float, relative_course_deg: float, speed: float, offset_m: float = 0.0,
                         turn: tuple[float, float] | None = None, length: float = 10.0) -> Target:
     """A target that would be offset_m to starboard of the nominal position at t_e (Paper D's template,
     reference §5.3), coming on course (own course + relative_course_deg). turn = (t, Δχ deg): at t it
@@ -60,12 +60,14 @@ def on_collision_course(id: str, t_e: float, relative_course_deg: float, speed: 
         corner = start + speed * t_turn * np.array([math.cos(course), math.sin(course)])
         new = course + math.radians(change)
         waypoints = (tuple(corner), tuple(corner + 1e4 * np.array([math.cos(new), math.sin(new)])))
-    return Target(id, float(start[0]), float(start[1]), course, speed, length, waypoints)
+    return Target(tid, float(start[0]), float(start[1]), course, speed, length, waypoints)
 
 
 SUITE = (
     Scenario("head-on", (on_collision_course("ho", 60.0, 180.0, 1.5, offset_m=1.0),), 120.0),
+    Scenario("head-on, target 3 m to port", (on_collision_course("ho", 60.0, 180.0, 1.5, offset_m=-3.0),), 120.0),
     Scenario("crossing from starboard (give way)", (on_collision_course("gw", 60.0, -90.0, 1.5),), 120.0),
+    Scenario("crossing from fine on the starboard bow (give way)", (on_collision_course("gw", 60.0, -135.0, 1.2),), 120.0),
     Scenario("crossing from port (stand on)", (on_collision_course("so", 60.0, 90.0, 1.5),), 110.0),
     Scenario("overtaking", (on_collision_course("ot", 70.0, 0.0, 0.5, offset_m=1.0),), 130.0),
     Scenario("being overtaken", (on_collision_course("otn", 60.0, 0.0, 2.5),), 100.0),

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from planners.colav.config import DISTANCE_SCALE, MidLevelConfig
-from planners.colav.costs import course_fixed, log_ellipse, q_rate, v_give_way, v_head_on
+from planners.colav.costs import course_fixed, log_ellipse, q, q_rate, v_give_way, v_head_on
 
 CFG = MidLevelConfig()
 
@@ -29,11 +29,14 @@ def test_course_fixed_frame_has_x_along_the_course_and_y_to_starboard():
     assert (float(x), float(y)) == pytest.approx((3.0, -10.0))
 
 
-def test_rate_penalty_is_100_at_its_maximum_and_saturates():
-    assert float(q_rate(CFG.chi_dot_max, CFG.a_chi_dot, CFG.b_chi_dot, CFG.chi_dot_max)) == pytest.approx(100.0)
-    assert float(q_rate(0.0, CFG.a_chi_dot, CFG.b_chi_dot, CFG.chi_dot_max)) == 0.0
-    half = float(q_rate(CFG.chi_dot_max / 2, CFG.a_chi_dot, CFG.b_chi_dot, CFG.chi_dot_max))
-    assert half > 50.0  # concave up to the maximum: half the rate costs more than half (Rule 8: be quick)
+def test_rate_penalty_is_100_at_its_maximum_and_its_exponential_part_saturates():
+    a, b, top = CFG.a_chi_dot, CFG.b_chi_dot, CFG.chi_dot_max
+    assert float(q_rate(top, a, b, top)) == pytest.approx(100.0)
+    assert float(q_rate(0.0, a, b, top)) == 0.0
+    rates = [0.25 * top, 0.5 * top, top]
+    assert sorted(float(q_rate(r, a, b, top)) for r in rates) == [float(q_rate(r, a, b, top)) for r in rates]
+    fast = 10.0 * math.sqrt(b)  # far past the characteristic rate: 1 - exp(-ρ²/b) is 1, only aρ² grows
+    assert float(q(fast, a, b)) - a * fast**2 == pytest.approx(1.0)
 
 
 def test_log_ellipse_is_zero_on_the_boundary_and_negative_outside():

@@ -79,10 +79,11 @@ def test_a_changed_situation_runs_the_whole_homotopy_and_a_steady_one_only_its_l
     steps = []
     solve = mpc.ocp.solve
     monkeypatch.setattr(mpc.ocp, "solve", lambda params, k_xi, w0, warm=None: steps.append(k_xi) or solve(params, k_xi, w0, warm))
-    _plan(mpc, nominal, HEAD_ON)
+    dead_ahead = replace(HEAD_ON, north=60.0, east=0.0)  # the straight guess runs through its ellipse
+    _plan(mpc, nominal, dead_ahead)
     assert steps == list(mpc.cfg.k_xi) and len(steps) == 5 and math.isinf(steps[-1])  # Table 2, ending at ξ = 0
     steps.clear()
-    _plan(mpc, nominal, replace(HEAD_ON, north=HEAD_ON.north - 7.5), now=5.0, eta=np.array([7.5, 0.0, 0.0]))
+    _plan(mpc, nominal, replace(dead_ahead, north=dead_ahead.north - 7.5), now=5.0, eta=np.array([7.5, 0.0, 0.0]))
     assert steps == list(mpc.cfg.steady_k_xi)
 
 
@@ -101,3 +102,12 @@ def test_a_failed_solve_keeps_the_previous_plan(nominal):
     assert not failed
     assert failed.trajectory is first.trajectory and mpc.trajectory is first.trajectory
     assert "previous plan stays in use" in failed.message
+
+
+def test_the_homotopy_stops_early_once_no_slack_is_used(nominal, monkeypatch):
+    mpc = MidLevelMPC()
+    steps = []
+    solve = mpc.ocp.solve
+    monkeypatch.setattr(mpc.ocp, "solve", lambda params, k_xi, w0, warm=None: steps.append(k_xi) or solve(params, k_xi, w0, warm))
+    _plan(mpc, nominal, TargetTrack("ho", 150.0, -40.0, math.pi, 1.5))  # head-on but passing 40 m to port
+    assert steps == [mpc.cfg.k_xi[0], math.inf]

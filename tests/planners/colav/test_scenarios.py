@@ -1,6 +1,6 @@
 """Issue 10's parametric scenario suite in closed loop (ColavPlanner over the DP controller, allocation
 and the simulator plant at 10 Hz; targets from sim.traffic that never give way unless scripted to),
-judged by the COLREGs evaluator. Pictures in /tmp/colav_<scenario>.png."""
+judged by the COLREGs evaluator. Pictures in /tmp/colav_<index in SUITE>.png."""
 
 from __future__ import annotations
 
@@ -16,7 +16,9 @@ HO, GW, SO, OT, OTN, EM = (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.STAN
                            Situation.OVERTAKEN, Situation.EMERGENCY)
 EXPECTED = {
     "head-on": {"ho": [HO]},
+    "head-on, target 3 m to port": {"ho": [HO]},
     "crossing from starboard (give way)": {"gw": [GW]},
+    "crossing from fine on the starboard bow (give way)": {"gw": [GW]},
     "crossing from port (stand on)": {"so": [SO, EM]},          # it does not give way: Rule 17's emergency
     "overtaking": {"ot": [OT]},
     "being overtaken": {"otn": [OTN, EM]},
@@ -25,7 +27,10 @@ EXPECTED = {
 }
 CHECKS = {
     "head-on": {"no collision", "turns to starboard", "passes port to port", "readily observable"},
+    "head-on, target 3 m to port": {"no collision", "turns to starboard", "passes port to port", "readily observable"},
     "crossing from starboard (give way)": {"no collision", "turns to starboard", "passes astern", "readily observable"},
+    "crossing from fine on the starboard bow (give way)": {"no collision", "turns to starboard", "passes astern",
+                                                           "readily observable"},
     "crossing from port (stand on)": {"no collision", "stands on", "readily observable"},
     "overtaking": {"no collision", "keeps clear"},
     "being overtaken": {"no collision", "stands on", "readily observable"},
@@ -36,7 +41,7 @@ CHECKS = {
 def test_scenario_is_collision_free_and_colregs_compliant(scenario):
     cfg = ColavConfig()
     result = run(scenario, cfg)
-    draw_encounter(result, f"/tmp/colav_{scenario.name.split(' (')[0].replace(' ', '_').replace('+', 'and')}.png", cfg)
+    draw_encounter(result, f"/tmp/colav_{SUITE.index(scenario)}.png", cfg)
     evaluation = evaluate(result, cfg)
     for verdict in evaluation.verdicts:
         print(verdict)

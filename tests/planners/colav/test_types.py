@@ -24,5 +24,6 @@ def test_the_bus_message_names_every_situation():
     assert {s.value for s in Situation} == set(get_args(SituationName))
 
 
-def test_only_the_stand_on_states_drop_a_target_from_the_mid_level_constraints():
-    assert {s for s in Situation if s.stands_on} == {Situation.STAND_ON, Situation.OVERTAKEN, Situation.EMERGENCY}
+def test_the_stand_on_states_and_the_emergency_drop_a_target_from_the_mid_level_constraints():
+    assert {s for s in Situation if s.stands_on} == {Situation.STAND_ON, Situation.OVERTAKEN}
+    assert {s for s in Situation if s.unconstrained} == {Situation.STAND_ON, Situation.OVERTAKEN, Situation.EMERGENCY}
