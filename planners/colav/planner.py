@@ -9,6 +9,14 @@ The nominal is the transit planner's trajectory (the high level of Paper D §3);
 matter (relative tracking, Paper B eq. 13), so its clock may differ from `now`'s. With no target and
 the vessel back on the nominal, the nominal itself comes back, delayed by the time the encounters
 cost. Pure: no I/O, no clock of its own; not thread-safe (one planner per vessel and thread).
+
+A transit phase, at its 10 Hz:
+
+    result = colav.step(now, eta, nu, transit_trajectory, tuple(TargetTrack.of(t) for t in traffic.targets))
+    setpoint = result.trajectory.sample(now)       # the DP controller's reference
+    result.situations                              # each target's COLREGs state, for the console
+    result.lag_s                                   # add to the phase's trajectory offset when it tracks
+                                                   # the nominal directly again
 """
 
 from __future__ import annotations
@@ -24,7 +32,7 @@ from planners.colav.reference import closest_time, relative_reference
 from planners.colav.short_term import ShortTermLayer, Start
 from planners.colav.situation import SituationTracker, course_over_ground
 from planners.colav.types import ColavResult, TargetSituation, TargetTrack
-from planners.types import PlanResult, PlanStatus, Trajectory
+from planners.types import PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 
 
