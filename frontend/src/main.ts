@@ -76,10 +76,22 @@ async function main(): Promise<void> {
   tokens.takeFromAddress();
   const notice = new Notice($("#notice"));
   const run = (action: () => Promise<void>) => void attempt(notice, action);
-  const api = createApi(() => tokens.get(), () => notice.error("The token was refused; sign in again."));
+  const dialog = $<HTMLDialogElement>("#login");
+  // A token refused mid-session (the backend restarted with new ones): sign in again and start
+  // afresh, as nothing else can work until then. Before sign-in, signIn() handles refusals.
+  let signedIn = false;
+  const signInAgain = async (reason: string) => {
+    if (!signedIn) return;
+    signedIn = false;
+    tokens.clear();
+    tokens.set(await askForToken(dialog, reason));
+    location.reload();
+  };
+  const api = createApi(() => tokens.get(), () => void signInAgain("The backend refused the token; enter a valid one."));
   $<HTMLAnchorElement>("#view-3d").href = `${location.protocol}//${location.hostname}:${VIEW_3D_PORT}/`;
 
-  const [vessel] = await signIn(tokens, api, $<HTMLDialogElement>("#login"));
+  const [vessel] = await signIn(tokens, api, dialog);
+  signedIn = true;
   // Without its map the console still comes up, on an empty chart around the vessel: safe mode
   // and manual control must never hang on a drawing.
   const harbour = await loadHarbour(api).catch((error: Error) => {
@@ -179,7 +191,10 @@ async function main(): Promise<void> {
     lidar: (scan) => lidar.show(scan.points),
     traffic: (message) => traffic.show(message.targets),
     convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),
-  }, (link) => status.showLink(link)).open();
+  }, (link) => {
+    status.showLink(link);
+    if (link.kind === "refused") void signInAgain(`The telemetry stream refused the token: ${link.reason}`);
+  }).open();
 
   // The browser tests read the map and layers through this handle.
   Object.assign(window, { ferryConsole: { map: view.map, frame: view.frame, lidar } });

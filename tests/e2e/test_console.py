@@ -107,6 +107,34 @@ def test_waypoints_drag_to_move_and_right_click_to_delete(console: Page, backend
     expect(console.locator("ol.waypoints li")).to_have_count(0)
 
 
+def test_transit_preview_shows_energy_and_duration_and_draws_the_plan(console: Page, backend: Backend):
+    """The planner's answer is given by the test (a real transit plan takes tens of seconds here):
+    what is checked is what the console asks and what it does with the answer."""
+    pose = backend.state()["pose"]
+    goal = ahead({**pose, "heading_deg": 0.0}, [30.0])[0]
+    plan = {"points": [{"t": t, "north": pose["north"] + (goal[0] - pose["north"]) * t / 40, "east": pose["east"],
+                        "heading_deg": 0.0, "u": 0.75, "v": 0.0, "r_deg_s": 0.0} for t in range(41)],
+            "duration_s": 40.0, "energy_wh": 3.25, "length_m": 30.0, "solve_time_s": 1.2, "status": "exact",
+            "stages": {"search_s": 0.2, "ocp_s": 1.0}}
+    asked = []
+
+    def planner(route):
+        asked.append(route.request.post_data_json)
+        route.fulfill(json=plan)
+
+    console.route("**/api/v1/plans/transit", planner)
+    look_at(console, *goal)
+    console.mouse.click(*screen_point(console, *goal))
+    console.get_by_role("button", name="Preview transit").click()
+    expect(console.locator(".preview-result")).to_have_text("Preview: 0:40 · 3.25 Wh · 30.0 m")
+    assert asked[0]["map"] == backend.map_id() and set(asked[0]["start"]) == {"north", "east", "heading_deg"}
+    assert math.dist((asked[0]["goal"]["north"], asked[0]["goal"]["east"]), goal) < 0.5
+    preview = console.locator(".leaflet-overlay-pane path.plan-preview")
+    expect(preview).to_have_count(1)
+    assert len(preview.get_attribute("d")) > 10, "the previewed trajectory is drawn"
+    screenshot(console, "2c-transit-preview")
+
+
 def test_crossing_started_from_the_berth_picker_advances_the_state_panel(console: Page, backend: Backend):
     berths = [f["properties"] for f in backend.harbour()["features"] if f["properties"]["kind"] == "berth"]
     destination = berths[-1]

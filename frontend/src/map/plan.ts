@@ -16,8 +16,9 @@ export class PlanLayer {
   constructor(private readonly view: MapView) {
     this.convexSet = L.polygon([], { color: "#2a9d8f", weight: 1.5, fillColor: "#2a9d8f", fillOpacity: 0.15, interactive: false })
       .addTo(view.map);
-    this.preview = L.polyline([], { color: "#7b2cbf", weight: 2.5, dashArray: "6 5", interactive: false }).addTo(view.map);
-    this.active = L.polyline([], { color: "#d62828", weight: 2.5, interactive: false }).addTo(view.map);
+    this.preview = L.polyline([], { color: "#7b2cbf", weight: 2.5, dashArray: "6 5", interactive: false, className: "plan-preview" })
+      .addTo(view.map);
+    this.active = L.polyline([], { color: "#d62828", weight: 2.5, interactive: false, className: "plan-active" }).addTo(view.map);
   }
 
   showActive(points: readonly Ned[]): void {

@@ -50,7 +50,7 @@ export class PlanPanel {
       try {
         const plan = await actions.previewTransit(goal);
         this.previewText.textContent =
-          `${formatDuration(plan.duration_s)} · ${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
+          `Preview: ${formatDuration(plan.duration_s)} · ${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
       } catch (error) {
         this.previewText.textContent = "";
         throw error;
