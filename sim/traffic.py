@@ -12,6 +12,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from maps.geometry import ring_segments
+
 BEAM_PER_LENGTH = 0.35
 """Choice: a target's beam when only its length is known (small harbour craft)."""
 
@@ -59,5 +61,4 @@ def segments(targets) -> np.ndarray:
     """(4k, 2, 2) hull edges of every target: what a lidar sees of them."""
     if not targets:
         return np.empty((0, 2, 2))
-    corners = [t.footprint() for t in targets]
-    return np.concatenate([np.stack([c, np.roll(c, -1, axis=0)], axis=1) for c in corners])
+    return np.concatenate([ring_segments(t.footprint()) for t in targets])
