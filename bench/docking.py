@@ -4,18 +4,23 @@ and the closed-loop docking time and final errors (issue 6).
     python -m bench.docking
 
 Closed loop as in tests/planners/docking (Paper E's weather, Brattøra): docking from 43 m at the 10 s
-period of the thesis and at the fastest period allowed (1 s), and undocking. Warm times are the
-replans of those runs; cold times re-solve each replan's measured state from scratch.
+period of the thesis and at the fastest period allowed (1 s), and undocking. Warm solves are the
+replans of those runs; cold ones re-solve from scratch the measured state of every tenth second.
+Each solve is timed in wall and process CPU seconds: on a shared machine the wall time also counts
+waiting for a core.
 """
 
 from __future__ import annotations
 
 import math
+import time
+from collections import defaultdict
 
 import numpy as np
 
 from maps import load_map
 from planners.docking import DockingMPC, DockingProblem
+from planners.docking.ocp import DockingOCP
 from tests.utils.docking import run_docking
 
 START = np.array([20.0, -45.0, math.radians(45.0)])
@@ -31,24 +36,43 @@ def scenarios():
     yield "undocking, replan every 10 s", DockingProblem(brattora, UNDOCK), quay, 10.0
 
 
+def timing(samples: dict[str, list[tuple[float, float, int]]]):
+    """DockingOCP.solve recording (wall s, CPU s, iterations) per solve under 'warm' or 'cold'."""
+    solve = DockingOCP.solve
+
+    def timed(self, *args, warm=None, **kwargs):
+        wall, cpu = time.perf_counter(), time.process_time()
+        solution = solve(self, *args, warm=warm, **kwargs)
+        samples["cold" if warm is None else "warm"].append(
+            (time.perf_counter() - wall, time.process_time() - cpu, solution.iterations))
+        return solution
+
+    return timed
+
+
 def main() -> None:
-    warm_s, cold_s = [], []
+    samples: dict[str, list[tuple[float, float, int]]] = defaultdict(list)
+    DockingOCP.solve = timing(samples)
     for name, problem, start, period in scenarios():
         run = run_docking(problem, start, DURATION_S, replan_period_s=period)
-        warm = [r.solve_times["ocp_warm_s"] for r in run.results if "ocp_warm_s" in r.solve_times]
-        fallbacks = sum("ocp_warm_s" in r.solve_times and "ocp_cold_s" in r.solve_times for r in run.results)
-        warm_s += warm
-        cold_s += [DockingMPC(problem).replan(t, eta, nu, points).solve_times["ocp_cold_s"]
-                   for (t, eta, nu), points in list(zip(run.starts, run.points))[::max(1, round(10 / period))]]
+        samples["cold"].clear()  # the closed loop's own cold starts (the first plan, fallbacks) are not the sample
+        for (t, eta, nu), points in list(zip(run.starts, run.points))[::round(10 / period)]:
+            DockingMPC(problem).replan(t, eta, nu, points)
         position, heading, speed = run.errors(problem.goal)
         docked = run.docked_at(problem.goal)
-        print(f"{name}: docked at {docked if docked is None else f'{docked:.1f}'} s; final error {position:.3f} m, "
-              f"{heading:.2f} deg, {speed:.3f} m/s; min clearance {min(run.clearance_m):.2f} m; "
-              f"{len(run.results)} replans, {fallbacks} warm starts fell back to cold", flush=True)
-    for name, samples in (("warm", warm_s), ("cold", cold_s)):
-        ms = np.asarray(samples) * 1e3
-        print(f"{name:>5} solve: p50 {np.percentile(ms, 50):7.1f} ms   p95 {np.percentile(ms, 95):7.1f} ms   "
-              f"max {ms.max():7.1f} ms   ({ms.size} solves)")
+        print(f"{name}: docked (within 0.3 m, 3 deg, 0.05 m/s for good) at "
+              f"{'never' if docked is None else f'{docked:.1f} s'}; final error {position:.3f} m, {heading:.2f} deg, "
+              f"{speed:.3f} m/s; min clearance {min(run.clearance_m):.2f} m; {len(run.results)} replans", flush=True)
+        _report("warm", samples.pop("warm"))
+        _report("cold", samples.pop("cold"))
+
+
+def _report(kind: str, samples: list[tuple[float, float, int]]) -> None:
+    wall, cpu, iterations = (np.asarray(column) for column in zip(*samples))
+    print(f"  {kind} solves ({len(samples)}): wall p50 {1e3 * np.percentile(wall, 50):6.0f} ms  p95 "
+          f"{1e3 * np.percentile(wall, 95):6.0f} ms | CPU p50 {1e3 * np.percentile(cpu, 50):6.0f} ms  p95 "
+          f"{1e3 * np.percentile(cpu, 95):6.0f} ms | iterations p50 {np.percentile(iterations, 50):.0f}  "
+          f"max {iterations.max()}", flush=True)
 
 
 if __name__ == "__main__":

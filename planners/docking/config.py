@@ -8,8 +8,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vessel.params import PARAMS
-
 
 @dataclass(frozen=True)
 class DockingWeights:
@@ -19,7 +17,7 @@ class DockingWeights:
     q_psi: float = 20.0                      # heading cost, Table 2
     delta_m: float = 10.0                    # pseudo-Huber slope and Gaussian width δ, m, Table 2 (Paper E eq. 3)
     Q: tuple[float, float, float] = (0.0, 200.0, 100.0)  # on [u, v, r]², Table 2
-    R: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)  # on the forces / m11, Table 2 (see R_FORCE_SCALE_N)
+    R: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)  # on the forces / 150 N, Table 2 (see R_FORCE_SCALE_N)
     k_s: float = 1.0e3                       # every slack weight, Paper E §3.1
 
 
@@ -42,18 +40,13 @@ INERTIA_SCALE = (2.5, 2.5, 5.0)
 SPEED_LIMITS = np.array([1.0, 1.0, math.radians(5.0)])
 """|u|, |v| <= 1 m/s and |r| <= 5 deg/s, Paper E §3.3."""
 
-R_FORCE_SCALE_N = PARAMS.inertia.m11
-"""Choice, following Paper E eq. (2): R acts on the thruster forces divided by the surge inertia m11,
-a scaling G's Table 2 (R = I) leaves implicit. With raw newtons R = I would outweigh every other term
-a thousandfold; per m11 a full push costs little, so the plan uses thrust freely within its limits,
-as in Paper E's trials."""
-
-PLANNING_FORCE_MAX_N = 150.0
-"""Choice: the plan's |f_j| <= f_max per thruster (Paper E eq. 7, whose f_max has no value). The
-thrusters give 500 N (Pedersen 2019); the plan takes 150 N of it and leaves the rest to the DP
-controller, for 5 m/s gusts (about 150 N on the hull) and for the azimuth turns the planning model
-leaves out: reversing a thruster takes 5 s at 35 deg/s, during which a plan braking at full thrust
-is not followed, and the vessel overshot into the quay in closed loop at 250 N and 500 N."""
+R_FORCE_SCALE_N = 150.0
+"""Choice: R = I (Paper G Table 2) acts on the thruster forces in units of 150 N, a scaling the paper
+leaves implicit. Paper E divided by m11 (2390 kg); so small a thrust cost lets the plan run at
+saturated thrust and brake late and hard, which the vessel follows late (reversing a thruster takes
+5 s at 35 deg/s): in closed loop it overshot into the quay. In units of f_max (500 N) the hull still
+came within 0.05 m of it; in units of 150 N the plans are smooth enough that it keeps the 0.3 m margin,
+and the warm starts converge in a third of the iterations (bench/docking.py)."""
 
 HALF_PLANES = 8
 """K, the convex set's rows kept for the OCP (a fixed NLP size), Paper G Table 2."""
@@ -77,6 +70,11 @@ MAPPED_TOLERANCE_M = 1.0
 
 POINT_CELL_M = 1.0
 """Choice: unmapped obstacle points are thinned to one per cell of this size before set generation."""
+
+POINT_MARGIN_M = 0.7
+"""Choice: half-planes from obstacle points back off this much more than SET_MARGIN_M: a moored boat
+swings on its lines and lidar hits are noisy, and when the goal lies beyond such a row the plan waits
+pressed against it. (A map edge keeps SET_MARGIN_M, or the berth would be out of reach.)"""
 
 INACTIVE_ROW_B_M = 1.0
 """Choice: a set with fewer than K rows is padded with 0ᵀp <= 1, which no pose can violate."""

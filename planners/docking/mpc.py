@@ -104,9 +104,12 @@ class DockingMPC:
 
     def _next_set(self, now: float, seed: np.ndarray, points: np.ndarray) -> ConvexSet:
         """Paper G §IV-A: the new set if the previous plan stays feasible in it, else the current one.
-        Choice: a current set that holds an obstacle point is replaced regardless, since an obstacle
-        seen now outranks recursive feasibility."""
-        candidate = convex_set(seed, self.problem.harbour.edges, points, k=config.HALF_PLANES, sigma=config.SIGMA)
+        Choices: obstacle points are taken POINT_MARGIN_M nearer the vessel (their rows back off that much
+        more than the map's); a current set that holds an obstacle point is replaced regardless, since an
+        obstacle seen now outranks recursive feasibility."""
+        towards = seed - points
+        nearer = points + config.POINT_MARGIN_M * towards / np.linalg.norm(towards, axis=1, keepdims=True)
+        candidate = convex_set(seed, self.problem.harbour.edges, nearer, k=config.HALF_PLANES, sigma=config.SIGMA)
         if self.convex_set is None or self.trajectory is None or self.convex_set.contains(points).any():
             return candidate
         ahead = self.trajectory.t >= now

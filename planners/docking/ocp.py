@@ -13,7 +13,8 @@ Parameters (units, sources):
     goal = η_d = [north, east, ψ]    m, m, rad                     docking pose
     A (K, 2), b (K,)                 unit normals, m               the convex set, K = 8 (Paper G Table 2)
     f(x, u): vessel.kinetics with inertia S M, S = diag(2.5, 2.5, 5) (Paper E eq. A.10), without wind
-    u = [f1x, f1y, f2x, f2y] / f_max the thrusters' force components (Paper E §3.1), fore thruster first
+    u = [f1x, f1y, f2x, f2y] / f_max the thrusters' force components (Paper E §3.1), fore thruster first;
+                                     f_max = 500 N, their rating (Pedersen 2019, vessel/params.yaml)
     weights, T = 120 s, N = 60, d = 3: planners/docking/config.py (Paper G Table 2)
 
 The model is the repository's one identified model, coupled, times S, rather than Paper E's
@@ -78,7 +79,7 @@ class DockingOCP:
         self.weights, self.transcription = weights, transcription
         N, d, h = transcription.intervals, transcription.degree, transcription.step_s
         K, w = config.HALF_PLANES, weights
-        f_max = config.PLANNING_FORCE_MAX_N
+        f_max = PARAMS.thrusters.force_max
         opti = ca.Opti()
         self._variables: list[_Block] = []
         self._constraints: list[_Block] = []
@@ -187,7 +188,7 @@ class DockingOCP:
         x = np.concatenate([np.concatenate([X[:, :N, None], Xc.reshape(NX, N, d)], axis=2)
                             .reshape(NX, -1), X[:, N:]], axis=1).T
         forces = np.repeat(U, d + 1, axis=1).T
-        forces = np.concatenate([forces, forces[-1:]]) * config.PLANNING_FORCE_MAX_N
+        forces = np.concatenate([forces, forces[-1:]]) * PARAMS.thrusters.force_max
         x_dot = np.asarray(self._model.map(len(t))(x.T, forces.T)).T
         return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()),
                            return_status=stats["return_status"], success=bool(stats["success"]),

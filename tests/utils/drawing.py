@@ -9,12 +9,14 @@ from maps import HarbourMap
 from vessel.footprint import footprint_ned
 
 LAND, WATER, TRACK, PLAN, SET, POINT = (196, 180, 140), (214, 232, 245), (200, 30, 30), (30, 120, 30), (40, 40, 220), (0, 0, 0)
+OBSTACLE = (150, 150, 150)
 
 
 def draw_run(harbour: HarbourMap, path: str, *, centre, half_width_m: float = 60.0, poses=(), plans=(), sets=(),
-             points=np.empty((0, 2)), goal=None, pixels: int = 900) -> None:
-    """Write a north-up PNG of the area about `centre` (north, east): land, convex sets (A, b), planned
-    tracks (k, 2), footprints at `poses` (k, 3), obstacle points and the goal footprint."""
+             points=np.empty((0, 2)), obstacles=(), goal=None, pixels: int = 900) -> None:
+    """Write a north-up PNG of the area about `centre` (north, east): land, unmapped obstacle polygons,
+    convex sets (A, b), planned tracks (k, 2), footprints at `poses` (k, 3), obstacle points and the
+    goal footprint."""
     scale = pixels / (2 * half_width_m)
 
     def px(ne):
@@ -25,6 +27,8 @@ def draw_run(harbour: HarbourMap, path: str, *, centre, half_width_m: float = 60
     draw = ImageDraw.Draw(image)
     for polygon in harbour.land.geoms:
         draw.polygon(px(np.array(polygon.exterior.coords)), fill=LAND)
+    for polygon in obstacles:
+        draw.polygon(px(np.array(polygon.exterior.coords)), fill=OBSTACLE)
     for A, b in sets:
         draw.polygon(px(_polygon(A, b, centre, 4 * half_width_m)), outline=SET)
     for plan in plans:

@@ -64,7 +64,7 @@ def test_docks_past_a_moored_boat_seen_only_by_the_lidar(brattora):
     assert brattora.land.distance(boat) == pytest.approx(0.5, abs=0.05)
     assert shapely.LineString([start[:2], berth.eta[:2]]).intersects(boat)  # the direct approach is blocked
     run = run_docking(DockingProblem(brattora, berth.eta), start, DURATION_S, obstacles=(boat,))
-    _assert_docked(run, berth.eta, "/tmp/docking_boat.png", brattora, points=np.concatenate(run.points))
+    _assert_docked(run, berth.eta, "/tmp/docking_boat.png", brattora, points=np.concatenate(run.points), obstacles=(boat,))
 
 
 def test_undocks_from_the_brattora_berth_to_the_undock_pose(brattora):
