@@ -24,7 +24,5 @@ export const MANUAL_PERIOD_MS = 200;
 export const MANUAL_HOLD_WALL_S = 0.5;
 /** Choice: safe mode is entered by holding its button this long. */
 export const SAFE_MODE_HOLD_MS = 1200;
-/** Choice: the mission panel refreshes its metrics from the REST API at this period. */
-export const MISSION_POLL_MS = 1000;
 /** The supervision 3D view (viser) listens on this port of the same host (CONTRACT.md). */
 export const VIEW_3D_PORT = 8080;

@@ -11,7 +11,7 @@ import "./style.css";
 import { type ApiClient, type VesselState, createApi, unwrap } from "./api/client";
 import { VesselCommands } from "./api/commands";
 import { TokenStore, askForToken } from "./auth";
-import { MISSION_POLL_MS, VIEW_3D_PORT } from "./config";
+import { VIEW_3D_PORT } from "./config";
 import { type LatLon, type NedPose, degToRad, originOf, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
 import { FollowControl } from "./map/follow";
@@ -151,13 +151,6 @@ async function main(): Promise<void> {
     missionPanel.show(mission, latest?.t ?? null);
     plans.showActive(mission.plan?.points ?? []);
   };
-  // Metrics are read from the API at 1 Hz while there is a mission; `mission` messages, where the
-  // backend sends them, update the panel in between.
-  window.setInterval(() => {
-    const id = missionId;
-    if (id) commands.mission(id).then((m) => id === missionId && showMission(m), () => undefined);
-  }, MISSION_POLL_MS);
-
   // State comes at 10 Hz and may come in bursts after a stall: it is drawn once per animation
   // frame, the newest only, so the page never works for a picture nobody will see.
   let frame = 0;
@@ -176,7 +169,12 @@ async function main(): Promise<void> {
     wind.update(state.wind);
     status.showState(state);
     safeMode.setMode(state.mode);
-    if (state.mission) missionId = state.mission.id;
+    // A mission met for the first time (started elsewhere, or before this page) is read once;
+    // `mission` messages keep it current from then on.
+    if (state.mission && state.mission.id !== missionId) {
+      const id = (missionId = state.mission.id);
+      commands.mission(id).then((m) => id === missionId && showMission(m), () => undefined);
+    }
     planPanel.setMissionActive(state.mode === "auto");
   };
 
