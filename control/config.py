@@ -35,6 +35,10 @@ LOOP_PERIOD_S = 0.1
 STALE_AFTER_S = 1.0
 """Choice (issue 3): navigation or a reference older than this is lost, and the vessel holds position."""
 
+INPUT_WAIT_S = 0.2
+"""Choice: at time scale 'max', wall seconds a tick waits for its instant's navigation (and, while a
+reference streams, its sample) before going on with what it has."""
+
 FORCE_EPS_N = 1e-3
 """Choice: a thruster asked for less than this has no direction to point in, so it keeps its azimuth
 (or turns towards where it will be needed) instead of chasing the direction of rounding noise."""

@@ -34,7 +34,7 @@ from bus.messages import (ActuatorCmd, Clock, ClockAck, Event, ManualCommand, Na
                           VesselMode)
 from bus.session import Bus
 from control.allocation import Allocation, allocate
-from control.config import LOOP_PERIOD_S, STALE_AFTER_S
+from control.config import INPUT_WAIT_S, LOOP_PERIOD_S, STALE_AFTER_S
 from control.dp import DPController, Setpoint
 
 SOURCE = "control"
@@ -66,7 +66,9 @@ class ControlNode:
         self._manual: ManualCommand | None = None
         self._manual_since: float | None = None
         self._next_tick = 0.0
+        self._heard_t = -1.0  # the latest navigation message's time, valid or not
         self._lock = threading.Lock()
+        self._arrived = threading.Condition(self._lock)
         bus.subscribe(keys.nav(vessel), Nav, self._on_nav)
         bus.subscribe(keys.reference(vessel), Reference, self._on_reference)
         bus.subscribe(keys.mode(vessel), VesselMode, self._on_vessel_mode)
@@ -79,14 +81,16 @@ class ControlNode:
                                                   period=LOOP_PERIOD_S, leave=True))
 
     def _on_nav(self, _key: str, nav: Nav) -> None:
-        if not nav.valid:  # a receiver without a fix says so; its numbers are not navigation
-            return
-        with self._lock:
-            self._nav = nav
+        with self._arrived:
+            self._heard_t = nav.t
+            if nav.valid:  # a receiver without a fix says so; its numbers are not navigation
+                self._nav = nav
+            self._arrived.notify_all()
 
     def _on_reference(self, _key: str, reference: Reference) -> None:
-        with self._lock:
+        with self._arrived:
             self._references.append(reference)
+            self._arrived.notify_all()
 
     def _on_vessel_mode(self, _key: str, mode: VesselMode) -> None:
         with self._lock:
@@ -106,8 +110,20 @@ class ControlNode:
         if clock.t + EPS_S < self._next_tick:
             return
         self._next_tick = clock.t + LOOP_PERIOD_S
+        if clock.time_scale == "max":
+            self._wait_for_inputs(clock.t)
         self.step(clock.t)
         self.bus.publish(keys.CLOCK_ACK, ClockAck(participant=self.participant, t=clock.t, period=LOOP_PERIOD_S))
+
+    def _wait_for_inputs(self, now: float) -> None:
+        """In lockstep the simulator publishes navigation, and a streaming reference source (a mission
+        runner, one period ahead) this tick's sample, before the clock reaches the tick; they arrive on
+        other threads here, so wait for them, bounded, and an accelerated run is the same every time."""
+        with self._arrived:
+            self._arrived.wait_for(lambda: self._heard_t >= now - EPS_S, timeout=INPUT_WAIT_S)
+            last = self._references[-1].t if self._references else -1.0
+            if self._vessel_mode == "auto" and now - LOOP_PERIOD_S - EPS_S <= last < now - EPS_S:
+                self._arrived.wait_for(lambda: self._references[-1].t >= now - EPS_S, timeout=INPUT_WAIT_S)
 
     def step(self, now: float) -> ActuatorCmd | None:
         """One control period at bus time `now`: publishes and returns the command (none until the

@@ -39,7 +39,8 @@ class RecordingBus:
             callback(key, message)
 
     def tick(self, t: float) -> None:
-        self.deliver(keys.CLOCK, Clock(t=t, time_scale="max", running=True))
+        # A paced clock: these tests hand the node its inputs themselves, so it need not wait for them.
+        self.deliver(keys.CLOCK, Clock(t=t, time_scale=1.0, running=True))
 
 
 def nav_at(t: float, north=0.0, east=0.0, psi=0.0) -> Nav:

@@ -26,6 +26,7 @@ def paper_h(brattora):
     mission = harness.runner.create_crossing(V, UNDOCK, TRANSIT, DOCK)
     assert harness.runner.start(mission.id) is None
     harness.run_until(lambda: mission.terminal, limit_s=2500.0)
+    harness.run_for(1.0)  # the DP node takes the idle mode at its next tick
     yield harness, mission
     harness.close()
     bus.close()

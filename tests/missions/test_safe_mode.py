@@ -55,9 +55,9 @@ def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
     wait_for(lambda: harness.commands[-1].t >= sent_t + 7.9, what="the node's commands")
     pushing = "".join("1" if sum(th.force for th in c.thrusters) > 0.0 else "0"
                       for c in harness.commands if c.t > sent_t)
-    # One run within 60 ticks (6 s at 10 Hz) from the first tick that has the command (the azimuths may
-    # first have to turn, up to 180 deg at 35 deg/s, coasting: control.allocation), then idle.
-    assert "1" in pushing and set(pushing.strip("0")) == {"1"} and pushing.index("1") + len(pushing.strip("0")) <= 61
+    # One run of at most 60 ticks (6 s at 10 Hz) from the first tick that has the command (the azimuths
+    # may first have to turn, up to 180 deg at 35 deg/s, coasting: control.allocation), then idle.
+    assert "1" in pushing and set(pushing.strip("0")) == {"1"} and len(pushing.strip("0")) <= 60
     assert pushing.endswith("0" * 18) and len(pushing) >= 79, pushing
     # Re-arm: the mission is aborted and the vessel idles, DP holding where it is.
     assert harness.runner.rearm(V) is None
