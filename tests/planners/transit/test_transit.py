@@ -3,7 +3,6 @@ the crosswind case; and the DP controller tracking a plan in the simulator."""
 
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
