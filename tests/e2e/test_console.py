@@ -174,6 +174,18 @@ def test_safe_mode_needs_the_guard_then_the_api_reports_safe(console: Page, back
     wait_for(lambda: all(abs(th["force_n"]) < 20 for th in backend.state()["thrusters"]), timeout_s=5,
              what="the thrusters to idle after W is let go")
 
+    # The on-screen stick likewise: pushed up, ahead; let go, idle.
+    stick = console.locator(".stick").bounding_box()
+    centre = (stick["x"] + stick["width"] / 2, stick["y"] + stick["height"] / 2)
+    console.mouse.move(*centre)
+    console.mouse.down()
+    console.mouse.move(centre[0], centre[1] - stick["height"] / 2, steps=4)
+    wait_for(lambda: sum(th["force_n"] for th in backend.state()["thrusters"]) > 100, timeout_s=5,
+             what="thrust ahead while the stick is pushed up")
+    console.mouse.up()
+    wait_for(lambda: all(abs(th["force_n"]) < 20 for th in backend.state()["thrusters"]), timeout_s=5,
+             what="the thrusters to idle after the stick is let go")
+
     rearm = console.get_by_role("button", name="Re-arm")
     rearm.click()
     console.get_by_role("button", name="Confirm re-arm").click()
