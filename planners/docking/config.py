@@ -46,7 +46,7 @@ leaves implicit. Paper E divided by m11 (2390 kg); so small a thrust cost lets t
 saturated thrust and brake late and hard, which the vessel follows late (reversing a thruster takes
 5 s at 35 deg/s): in closed loop it overshot into the quay. In units of f_max (500 N) the hull still
 came within 0.05 m of it; in units of 150 N the plans are smooth enough that it keeps the 0.3 m margin,
-and the warm starts converge in a third of the iterations (bench/docking.py)."""
+and with fewer saturated intervals the warm starts need fewer iterations (8 against 12 at 1 s replans)."""
 
 HALF_PLANES = 8
 """K, the convex set's rows kept for the OCP (a fixed NLP size), Paper G Table 2."""
@@ -98,6 +98,7 @@ so a small barrier keeps Ipopt from pushing it back into the interior. Cold star
 WARM_BOUND_PUSH = 1e-9
 """Choice: how far Ipopt may move a warm-start point and its multipliers off their bounds."""
 
-MUMPS_OPTIONS = {"mumps_pivot_order": 5, "mumps_scaling": 0}
-"""Choice, measured in bench/docking.py: METIS ordering and no MUMPS scaling factor the KKT system
-of this banded OCP fastest."""
+MUMPS_OPTIONS = {"mumps_pivot_order": 6, "mumps_scaling": 0, "mumps_permuting_scaling": 0}
+"""Choice, measured on a recorded warm replan (15 iterations each): QAMD ordering with MUMPS's
+scalings off took 12 ms CPU an iteration, against 14-18 ms for AMD, AMF, PORD, METIS or MUMPS's
+automatic choice with its default scaling. Ipopt's own NLP scaling stays on."""

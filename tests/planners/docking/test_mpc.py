@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from maps import load_map
-from planners.docking import DockingMPC, DockingProblem
+from planners.docking import DockingMPC, DockingProblem, config
 from planners.docking.mpc import unmapped_points
 from planners.types import PlanStatus
 
@@ -46,9 +46,9 @@ def test_boxed_in_berth_gives_an_approximate_plan_that_stops_outside_the_box(bra
     goal = mpc.goal
     angle = np.linspace(0, 2 * np.pi, 72, endpoint=False)
     ring = goal[:2] + 6.0 * np.column_stack([np.cos(angle), np.sin(angle)])  # boats all round, as lidar sees them
-    started = time.perf_counter()
+    started = time.process_time()  # CPU: wall time on a shared machine also counts waiting for a core
     result = mpc.replan(0.0, START, AT_REST, ring)
-    assert time.perf_counter() - started < 15.0
+    assert time.process_time() - started < config.SOLVER_TIME_LIMIT_S + 1.0
     assert result.status is PlanStatus.APPROXIMATE and result
     assert "short of the goal" in result.message
     assert math.hypot(*(result.trajectory.eta[-1, :2] - goal[:2])) > 6.0
