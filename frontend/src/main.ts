@@ -109,7 +109,7 @@ async function main(): Promise<void> {
   const own = new VesselLayer(view);
   const lidar = new LidarLayer(view);
   const route = new Route();
-  new WaypointLayer(view, route);
+  const waypoints = new WaypointLayer(view, route);
   const follow = new FollowControl(view);
   follow.addTo(view.map);
 
@@ -165,6 +165,7 @@ async function main(): Promise<void> {
   const showState = (state: VesselState) => {
     own.update(fromPose(state.pose));
     follow.update(state.pose);
+    waypoints.setVessel(state.pose);
     thrusters.update(state.thrusters);
     wind.update(state.wind);
     status.showState(state);

@@ -4,7 +4,7 @@
  */
 
 import L from "leaflet";
-import { legs } from "../geometry";
+import { type Ned, legs } from "../geometry";
 import { formatBearing, formatDistance } from "../format";
 import type { Route } from "../route";
 import type { MapView } from "./view";
@@ -15,14 +15,28 @@ const LABEL_PX = 110;
 export class WaypointLayer {
   private markers: L.Marker[] = [];
   private readonly line: L.Polyline;
+  private readonly firstLeg: L.Polyline;
   private readonly labels: L.LayerGroup;
+  private vessel: Ned | null = null;
 
   constructor(private readonly view: MapView, private readonly route: Route) {
     this.line = L.polyline([], { color: "#023e8a", weight: 2, dashArray: "8 4", interactive: false }).addTo(view.map);
+    this.firstLeg = L.polyline([], { color: "#023e8a", weight: 1.5, dashArray: "2 5", interactive: false }).addTo(view.map);
     this.labels = L.layerGroup().addTo(view.map);
     view.map.on("click", (event: L.LeafletMouseEvent) => route.add(view.toNed(event.latlng)));
     route.onChange(() => this.render());
     view.map.on("zoomend", () => this.render());
+  }
+
+  /** The leg into the first waypoint starts where the vessel is. */
+  setVessel(position: Ned): void {
+    this.vessel = position;
+    this.drawFirstLeg();
+  }
+
+  private drawFirstLeg(): void {
+    const first = this.route.waypoints[0];
+    this.firstLeg.setLatLngs(first && this.vessel ? [this.view.toLatLng(this.vessel), this.view.toLatLng(first)] : []);
   }
 
   private render(): void {
@@ -34,6 +48,7 @@ export class WaypointLayer {
     }
     points.forEach((p, i) => this.markers[i].setLatLng(this.view.toLatLng(p)));
     this.line.setLatLngs(points.map((p) => this.view.toLatLng(p)));
+    this.drawFirstLeg();
     this.labels.clearLayers();
     const metresPerPixel = this.view.metresPerPixel();
     // A label longer than its leg on screen would cover the waypoints; the plan panel lists it anyway.
