@@ -91,6 +91,10 @@ SOLVER_TIME_LIMIT_S = 5.0
 MAX_ITERATIONS = 1000
 """Choice: Ipopt's iteration limit for a cold start (its default is 3000)."""
 
+WARM_MAX_ITERATIONS = 40
+"""Choice: a warm start still unconverged after this many iterations (p50 is 3) is abandoned for a
+cold start (p50 about 15): one warm replan in 150 took 414 iterations, 5 s."""
+
 WARM_MU_INIT = 1e-6
 """Initial barrier for warm starts, as in Paper F §IV-B: a shifted solution is already near-optimal,
 so a small barrier keeps Ipopt from pushing it back into the interior. Cold starts keep Ipopt's default."""

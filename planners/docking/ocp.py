@@ -241,7 +241,7 @@ def _ipopt_options(warm: bool) -> dict:
     ipopt = {"print_level": 0, "sb": "yes", "max_iter": config.MAX_ITERATIONS, "max_cpu_time": config.SOLVER_TIME_LIMIT_S,
              **config.MUMPS_OPTIONS}
     if warm:
-        ipopt |= {"warm_start_init_point": "yes", "mu_init": config.WARM_MU_INIT,
+        ipopt |= {"warm_start_init_point": "yes", "mu_init": config.WARM_MU_INIT, "max_iter": config.WARM_MAX_ITERATIONS,
                   "warm_start_bound_push": config.WARM_BOUND_PUSH, "warm_start_slack_bound_push": config.WARM_BOUND_PUSH,
                   "warm_start_mult_bound_push": config.WARM_BOUND_PUSH}
     return {"ipopt": ipopt, "print_time": False}
