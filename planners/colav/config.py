@@ -138,11 +138,12 @@ class ShortTermConfig:
     w_collision: float = 1e5                 # Choice: a candidate that comes within the safety radius
     w_course: float = 5.0                    # Choice: per rad of course change from the previous choice (anti-chatter)
     w_speed: float = 5.0                     # Choice: per m/s of speed change from the previous choice
-    w_port: float = 40.0
+    w_port: float = 10.0
     """Choice: per rad of port turn while a target is HO, GW, SO or EM (Rules 14, 15, 17(c): a stand-on
     vessel acting should not turn to port for a vessel on her port side, which reference §7 #10 leaves
-    to the project). At 10 the stand-on emergency turned 32 deg to port behind the target, as Paper D's
-    S2 did, and passed 11.7 m off; at 40 it turns starboard away from it and slows, 18 m off."""
+    to the project). At 10 the stand-on emergency slows and turns about 30 deg to port behind the
+    target, as Paper D's S2 did, 11.7 m off. At 40 it turned starboard away and passed 18 m off, but
+    then crawled beside the target at the mid-level's least speed for 80 s before rejoining."""
     land_margin: float = 3.0                 # m, Choice: a candidate's centre keeps this far from land (half milliAmpere's length and 0.5 m)
 
 
