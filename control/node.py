@@ -75,6 +75,11 @@ class ControlNode:
         bus.subscribe(keys.manual(vessel), ManualCommand, self._on_manual)
         bus.subscribe(keys.CLOCK, Clock, self._on_clock)
 
+    @property
+    def vessel_mode(self) -> str:
+        """The vessel mode last heard on `ferry/{vessel}/mode` (auto until one is)."""
+        return self._vessel_mode
+
     def close(self) -> None:
         """Leave the lockstep, so the clock does not wait for a node that is gone."""
         self.bus.publish(keys.CLOCK_ACK, ClockAck(participant=self.participant, t=self._next_tick,

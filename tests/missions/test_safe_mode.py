@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from control.node import Mode
 from planners.types import PlanStatus
 from tests.missions.conftest import RIVER_START, RIVER_UNDOCK, river_crossing
 from tests.utils.harness import V
@@ -41,7 +42,14 @@ def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
     assert mission.state == "SafeMode" and mission.active_states == ["SafeMode"]
     assert mission.history[-1].state == "SafeMode" and mission.history[-1].entered_t - asked_t <= 0.2
     assert mission.error == "Safe mode: Kayak ahead." and harness.runner.mode(V) == "safe"
+    # The sim waits for no message; give the bus the wall time it needs to deliver the mode (it takes
+    # milliseconds: at time scale 10 that is well within a tick).
+    wait_for(lambda: harness.node.vessel_mode == "safe", what="the safe mode at the DP node")
     harness.run_for(0.5)
+    manual_from = wait_for(lambda: next((e.t for e in harness.events
+                                         if e.source == "control" and e.message == Mode.MANUAL.value), None),
+                           what="the node's safe-mode event")
+    assert manual_from - asked_t <= 0.2
     # Autonomy stops: no reference after the safe-mode instant; DP is off, the thrusters idle.
     assert all(r.t <= asked_t + 0.1 for r in harness.references)
     assert harness.node.mode.name == "MANUAL"
@@ -61,6 +69,7 @@ def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
     assert pushing.endswith("0" * 18) and len(pushing) >= 79, pushing
     # Re-arm: the mission is aborted and the vessel idles, DP holding where it is.
     assert harness.runner.rearm(V) is None
+    wait_for(lambda: harness.node.vessel_mode == "idle", what="the idle mode at the DP node")
     harness.run_for(0.3)
     assert mission.state == "Failed" and harness.runner.mode(V) == "idle" and harness.node.mode.name == "IDLE"
     assert harness.commands[-1].source == "control"
