@@ -52,6 +52,8 @@ ABS_SMOOTHING_W = 1.0
 GRID_M = 10.0                             # r_p, positional resolution
 HEADING_BIN = math.radians(15.0)          # r_h: not stated in Paper F; the primitives' angles are its multiples
 CLEARANCE_M = 10.0                        # r_c, clearance radius; a map may set its own (`TransitProblem.clearance_m`)
+SAME_POSE_M, SAME_HEADING_RAD = 0.5, math.radians(1.0)
+"""Choice: a goal this close to the start, in position and heading, is the start: nothing to plan."""
 RASTER_M = 1.0
 """Choice: cell size of the clearance raster that the search's collision checks look up."""
 CHECK_DEADLINE_EVERY = 64

@@ -13,8 +13,9 @@ import shapely
 
 from maps import HarbourMap
 from planners.transit.clearance import distance_to_obstacles
-from planners.transit.config import CLEARANCE_M
+from planners.transit.config import CLEARANCE_M, SAME_HEADING_RAD, SAME_POSE_M
 from planners.types import PlanStatus
+from vessel.angles import wrap_angle
 
 
 @dataclass(frozen=True)
@@ -41,4 +42,8 @@ def check_poses(problem: TransitProblem) -> tuple[PlanStatus, str] | None:
         if distance < problem.clearance_m:
             return status, (f"{where} is {distance:.1f} m from land or the map's edge, closer than the "
                             f"{problem.clearance_m:g} m clearance; move it farther out.")
+    # A goal on the start leaves a trajectory of no duration, which the OCP cannot be given.
+    if np.allclose(problem.start[:2], problem.goal[:2], atol=SAME_POSE_M) and \
+            abs(wrap_angle(problem.goal[2] - problem.start[2])) < SAME_HEADING_RAD:
+        return PlanStatus.INVALID_GOAL, "The goal is the start pose; give a goal elsewhere, or another heading."
     return None

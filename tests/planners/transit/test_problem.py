@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
-from planners.transit import check_poses
+from maps.loader import load_map
+from planners.transit import TransitProblem, check_poses
 from planners.types import PlanStatus
 from tests.planners.transit.conftest import TRANSIT_1, UNDOCK, problem
 
@@ -34,3 +36,12 @@ def test_paper_h_poses_are_valid():
 def test_clearance_is_per_problem():
     status, sentence = check_poses(problem((UNDOCK, TRANSIT_1), clearance_m=50.0))
     assert status is PlanStatus.INVALID_START and "closer than the 50 m clearance" in sentence
+
+
+def test_a_goal_on_the_start_is_refused():
+    harbour = load_map("brattora")
+    pose = np.array([-155.0, -430.0, 0.0])
+    problem = TransitProblem(harbour, pose, pose + [0.1, 0.0, 0.001], clearance_m=0.0)
+    assert check_poses(problem) == (PlanStatus.INVALID_GOAL,
+                                    "The goal is the start pose; give a goal elsewhere, or another heading.")
+    assert check_poses(TransitProblem(harbour, pose, pose + [0.0, 0.0, 1.0])) is None  # a turn on the spot
