@@ -14,6 +14,7 @@ from missions.trials import DOCK, START, TRANSIT, UNDOCK
 from tests.missions.conftest import WIND_3, open_harness
 from tests.utils.harness import V
 from tests.utils.planners import FakeTransit
+from tests.utils.waiting import wait_for
 from vessel.angles import wrap_angle
 
 PHASES_IN_ORDER = ["Ready", "Undock", "Transit1", "Reorient", "Transit2", "Dock", "Finished"]
@@ -26,7 +27,8 @@ def paper_h(brattora):
     mission = harness.runner.create_crossing(V, UNDOCK, TRANSIT, DOCK)
     assert harness.runner.start(mission.id) is None
     harness.run_until(lambda: mission.terminal, limit_s=2500.0)
-    harness.run_for(1.0)  # the DP node takes the idle mode at its next tick
+    wait_for(lambda: harness.node.vessel_mode == "idle", what="the idle mode at the DP node")
+    harness.run_for(1.0)  # the DP node takes it at its next tick
     yield harness, mission
     harness.close()
     bus.close()

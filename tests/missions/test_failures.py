@@ -29,7 +29,7 @@ def test_an_infeasible_transit_plan_fails_the_mission_and_the_vessel_holds(ravnk
     harness.run_until(lambda: mission.terminal, limit_s=60.0)
     reason = "PlanTransit1: the transit planner failed (infeasible: Forced to fail by the test.)."
     assert mission.state == "Failed" and mission.error == reason and len(transit.calls) == 1
-    assert reason in harness.messages("error")
+    assert harness.said("error", reason)
     failed_t = mission.history[-1].entered_t
     harness.run_for(30.0)
     at_failure = next(n for n in harness.navs if n.t >= failed_t)
@@ -47,8 +47,8 @@ def test_a_transit_plan_that_times_out_is_asked_for_once_more_then_fails(ravnklo
     mission = started(harness)
     harness.run_until(lambda: mission.terminal, limit_s=60.0)
     assert len(transit.calls) == 1 + config.TRANSIT_RETRIES
-    assert ("PlanTransit1: the transit planner failed (timeout: The search ran out of time.); trying once more."
-            in harness.messages("warning"))
+    assert harness.said("warning", "PlanTransit1: the transit planner failed (timeout: The search ran out of time.); "
+                                   "trying once more.")
     assert mission.state == "Failed"
     assert mission.error == "PlanTransit1: the transit planner failed (timeout: The search ran out of time.)."
 
@@ -87,9 +87,8 @@ def test_a_navigation_dropout_holds_then_resumes_and_finishes(ravnkloa, harness_
     drop_navigation(monkeypatch, since_t=harness.sim.t + 5.0, for_s=4.0)
     harness.run_until(lambda: mission.terminal, limit_s=600.0)
     assert mission.state == "Finished"
-    assert "Navigation lost for more than 1 s; holding position in Transit1." in harness.messages("warning")
-    assert any(m.startswith("Navigation is back after ") and m.endswith("; Transit1 resumes.")
-               for m in harness.messages("info"))
+    assert harness.said("warning", "Navigation lost for more than 1 s; holding position in Transit1.")
+    assert harness.said("info", lambda m: m.startswith("Navigation is back after ") and m.endswith("; Transit1 resumes."))
     lost = next(e for e in mission.history if e.state == "NavLost")
     assert 4.0 <= lost.left_t - lost.entered_t + 1.0 <= 4.3  # lost after 1 s without, back with the fix
     assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
@@ -127,6 +126,5 @@ def test_a_blocked_undock_pose_joins_the_transit_trajectory(ravnkloa, harness_fa
     harness.run_until(lambda: mission.terminal, limit_s=900.0)
     phases = [e.state for e in mission.history if not e.state.startswith(("Plan", "Nav"))]
     assert phases == ["Ready", "Undock", "Connect", "Transit1", "Reorient", "Transit2", "Dock", "Finished"]
-    assert ("Undock: the undock pose cannot be reached (invalid_goal); joining the transit trajectory."
-            in harness.messages("warning"))
+    assert harness.said("warning", "Undock: the undock pose cannot be reached (invalid_goal); joining the transit trajectory.")
     assert harness.runner.metrics(mission.id).min_clearance_m > 0.0

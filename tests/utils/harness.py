@@ -60,6 +60,12 @@ class Harness:
     def messages(self, level: str | None = None, source: str = "missions") -> list[str]:
         return [e.message for e in self.events if e.source == source and (level is None or e.level == level)]
 
+    def said(self, level: str, matches) -> bool:
+        """Whether the runner has said something that `matches` (a sentence, or a predicate) at this
+        level; waits for the bus to deliver it (the sim does not wait for event subscribers)."""
+        test = matches if callable(matches) else matches.__eq__
+        return bool(wait_for(lambda: any(test(m) for m in self.messages(level)), what=f"a {level} event"))
+
     def min_clearance_m(self, since_t: float = 0.0) -> float:
         """Hull to land over every navigation sample heard from since_t on."""
         return min(self.harbour.land.distance(Polygon(footprint_ned(n.north, n.east, n.psi)))
