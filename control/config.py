@@ -35,6 +35,11 @@ LOOP_PERIOD_S = 0.1
 STALE_AFTER_S = 1.0
 """Choice (issue 3): navigation or a reference older than this is lost, and the vessel holds position."""
 
+NAV_JUMP_M = 5.0
+"""Choice: a fix this far from the last one (50 m/s at 10 Hz, twenty times milliAmpere's top speed)
+is not motion but a new start, a simulator reset or a receiver's recovery: a hold begins afresh
+there, with the integral cleared, instead of dragging the vessel back to where it was."""
+
 INPUT_WAIT_S = 0.2
 """Choice: at time scale 'max', wall seconds a tick waits for its instant's navigation (and, while a
 reference streams, its sample) before going on with what it has."""

@@ -34,7 +34,7 @@ from bus.messages import (ActuatorCmd, Clock, ClockAck, Event, ManualCommand, Na
                           VesselMode)
 from bus.session import Bus
 from control.allocation import Allocation, allocate
-from control.config import INPUT_WAIT_S, LOOP_PERIOD_S, STALE_AFTER_S
+from control.config import INPUT_WAIT_S, LOOP_PERIOD_S, NAV_JUMP_M, STALE_AFTER_S
 from control.dp import DPController, Setpoint
 
 SOURCE = "control"
@@ -60,6 +60,7 @@ class ControlNode:
         self.mode: Mode | None = None
         self.allocation: Allocation | None = None
         self._hold: Setpoint | None = None
+        self._last_eta: np.ndarray | None = None
         self._nav: Nav | None = None
         self._references: deque[Reference] = deque(maxlen=REFERENCES_KEPT)
         self._vessel_mode = "auto"
@@ -149,7 +150,11 @@ class ControlNode:
             mode = Mode.HOLD
         else:
             mode = Mode.TRACK
-        if mode is not self.mode:
+        jumped = self._last_eta is not None and np.hypot(*(eta[:2] - self._last_eta[:2])) > NAV_JUMP_M
+        self._last_eta = eta
+        if jumped:
+            self.controller.reset()
+        if mode is not self.mode or jumped:
             self._enter(mode, now, eta)
         setpoint = self._hold if mode is not Mode.TRACK else Setpoint(
             eta=np.array([reference.north, reference.east, reference.psi]),

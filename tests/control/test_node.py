@@ -191,3 +191,19 @@ def test_a_manual_command_outside_safe_mode_is_ignored(recording):
     bus.tick(0.0)
     assert node.mode is Mode.HOLD
     np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)
+
+
+def test_a_jump_in_navigation_starts_the_hold_afresh(recording):
+    """A simulator reset moves the vessel 100 m at once: the node holds it there, not where it was."""
+    bus, node = recording
+    bus.deliver(keys.mode(V), VesselMode(t=0.0, mode="idle"))
+    bus.deliver(keys.nav(V), nav_at(0.0, north=3.0))
+    bus.tick(0.0)
+    bus.deliver(keys.nav(V), nav_at(0.1, north=103.0))
+    bus.tick(0.1)
+    np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)  # held where it is
+    bus.deliver(keys.nav(V), nav_at(0.2, north=103.2))  # ordinary motion keeps that hold
+    bus.tick(0.2)
+    X = (node.allocation.achieved_tau + node.allocation.residual)[0]  # demanded, before azimuths turn
+    assert -100.0 < X < 0.0  # a nudge back 0.2 m, not a pull 100 m south to the old hold
+    assert events(bus) == [Mode.IDLE.value, Mode.IDLE.value]

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -13,16 +14,18 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @contextmanager
 def component(module: str, *args: str, env: dict[str, str] | None = None):
-    """`python -m module args` with extra environment; terminated (then killed) on exit."""
-    process = subprocess.Popen([sys.executable, "-m", module, *args], cwd=ROOT,
-                               env={**os.environ, **(env or {})},
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        yield process
-    finally:
-        process.terminate()
+    """`python -m module args` with extra environment; terminated (then killed) on exit. Its output
+    goes to a file (`process.log`), not a pipe nobody reads, which would stall a chatty server."""
+    with tempfile.NamedTemporaryFile("w+", prefix=f"{module}-", suffix=".log") as log:
+        process = subprocess.Popen([sys.executable, "-m", module, *args], cwd=ROOT,
+                                   env={**os.environ, **(env or {})}, stdout=log, stderr=subprocess.STDOUT, text=True)
+        process.log = Path(log.name)
         try:
-            process.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()
+            yield process
+        finally:
+            process.terminate()
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
