@@ -7,6 +7,7 @@ and prints per scenario the least distance, the situations detected per target, 
 verdicts and the time lost against the nominal plan; then the mid-level iteration time (all its
 homotopy steps) p50/p95/max over every solve of every scenario, wall and CPU. Paper D at its scale:
 0.60 s mean, 2.1 s max; goal here p95 < 0.2 s. On shared cores the wall time carries the load.
+Last, how many mid-level iterations failed and kept the previous plan (Paper D §4.5).
 """
 
 from __future__ import annotations
@@ -23,13 +24,14 @@ SHORT = {Situation.HEAD_ON: "HO", Situation.GIVE_WAY: "GW", Situation.STAND_ON: 
 
 def main() -> None:
     cfg = ColavConfig()
-    wall, cpu = [], []
+    wall, cpu, failures = [], [], 0
     print(f"{'scenario':<56} {'min d (m)':>9}  {'situations':<34} {'lost (s)':>8}  verdicts")
     for scenario in SUITE:
         result = run(scenario, cfg)
         evaluation = evaluate(result, cfg)
         wall += result.mid_solve_s
         cpu += result.mid_cpu_s
+        failures += result.mid_failures
         situations = " ".join(f"{tid}:{'>'.join(SHORT[s] for s in roles)}" for tid, roles in evaluation.roles.items())
         verdicts = ", ".join(f"{v.target} {v.check} {'ok' if v.passed else 'FAIL'}" for v in evaluation.verdicts[1:])
         collision = "no collision ok" if evaluation.verdicts[0].passed else "COLLISION"
@@ -39,6 +41,7 @@ def main() -> None:
         p50, p95 = np.percentile(times, [50, 95])
         print(f"mid-level iteration, {name}: p50 {p50:.3f} s, p95 {p95:.3f} s, max {max(times):.3f} s over {len(times)} "
               f"solves (Paper D: 0.60 s mean, 2.1 s max; goal p95 < 0.2 s)")
+    print(f"mid-level iterations that failed and kept the previous plan: {failures} of {len(wall)}")
 
 
 if __name__ == "__main__":

@@ -90,6 +90,7 @@ class Run:
     situations: dict[str, list[Situation]]  # id -> per sample
     mid_solve_s: list[float]            # wall s per mid-level iteration (all its homotopy steps)
     mid_cpu_s: list[float]              # CPU s of the same
+    mid_failures: int                   # mid-level iterations that kept the previous plan
     time_lost_s: float
 
 
@@ -98,7 +99,7 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
     nominal = scenario.nominal()
     state = SimState(eta=np.zeros(3), nu=np.array([NOMINAL_SPEED, 0.0, 0.0]))
     traffic = list(scenario.targets)
-    ts, etas, nus, solves, cpu = [], [], [], [], []
+    ts, etas, nus, solves, cpu, failures = [], [], [], [], [], 0
     tracks = {t.id: [] for t in traffic}
     situations = {t.id: [] for t in traffic}
     result = None
@@ -108,6 +109,7 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         if result.mid is not None:
             solves.append(result.mid.solve_times["mid_s"])
             cpu.append(result.mid.solve_times["mid_cpu_s"])
+            failures += not result.mid
         ts.append(now)
         etas.append(state.eta)
         nus.append(state.nu)
@@ -123,4 +125,4 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
             state = plant.step(state, cmd, (0.0, 0.0), LOOP_PERIOD_S / PLANT_STEPS)
         traffic = [advance(t, LOOP_PERIOD_S) for t in traffic]
     return Run(scenario, np.array(ts), np.array(etas), np.array(nus), {i: np.array(v) for i, v in tracks.items()},
-               situations, solves, cpu, result.lag_s)
+               situations, solves, cpu, failures, result.lag_s)
