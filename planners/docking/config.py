@@ -60,10 +60,11 @@ REPLAN_PERIOD_S = 10.0
 MIN_REPLAN_PERIOD_S = 1.0
 """Choice (issue 6): the fastest replanning the loop accepts."""
 
-SET_MARGIN_M = 0.3
+SET_MARGIN_M = 0.45
 """Choice: the OCP keeps the footprint this far inside the convex set (the back-off Paper G §IV-A
-allows, its value a gap there), room for the DP controller's tracking error. It must stay below a
-berth's clearance from the quay (0.5 m at Brattøra, maps/data), or the berth cannot be reached."""
+allows, its value a gap there), room for the DP controller's tracking error in gusts. It must stay
+below a berth's clearance from the quay (0.5 m for every berth in maps/data), or the berth cannot be
+reached. At 0.3 m a hull corner touched the Ravnkloa quay when docking alongside it in closed loop."""
 
 MAPPED_TOLERANCE_M = 1.0
 """Choice: an obstacle point this close to mapped land is the map's own coast, already an edge."""

@@ -63,7 +63,7 @@ def test_docks_past_a_moored_boat_seen_only_by_the_lidar(brattora):
     start = np.array([*_along_quay(berth, seaward_m=30.0, south_west_m=27.0), berth.psi])
     assert brattora.land.distance(boat) == pytest.approx(0.5, abs=0.05)
     assert shapely.LineString([start[:2], berth.eta[:2]]).intersects(boat)  # the direct approach is blocked
-    run = run_docking(DockingProblem(brattora, berth.eta), start, DURATION_S, obstacles=(boat,))
+    run = run_docking(DockingProblem(brattora, berth.eta), start, DURATION_S + 30.0, obstacles=(boat,))  # the detour
     _assert_docked(run, berth.eta, "/tmp/docking_boat.png", brattora, points=np.concatenate(run.points), obstacles=(boat,))
 
 
