@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from planners.collocation import collocation_coefficients
 from planners.docking import config
 from planners.docking.config import DockingWeights, Transcription
 from vessel.footprint import footprint_body
@@ -101,8 +102,7 @@ class DockingOCP:
         self._x0, self._goal = opti.parameter(NX), opti.parameter(3)
         self._A, self._b = opti.parameter(K, 2), opti.parameter(K)
         x0, goal, A, b = self._x0, self._goal, self._A, self._b
-        tau_root = np.append(0.0, ca.collocation_points(d, "legendre"))
-        C, D, B = _collocation_coefficients(tau_root)
+        _tau, C, D, B = collocation_coefficients(d)
         at_point = [X[:, :N]] + [Xc[:, j::d] for j in range(d)]  # (6, N) each: the interval's root j
 
         # ---- objective (Paper G eq. 11)
@@ -183,7 +183,7 @@ class DockingOCP:
     def _solution(self, w: np.ndarray, lam_x: np.ndarray, lam_g: np.ndarray, cost: float, stats: dict) -> OcpSolution:
         N, d, h = self.transcription.intervals, self.transcription.degree, self.transcription.step_s
         X, Xc, U, S = (np.asarray(v) for v in self._unpack(w))
-        tau_root = np.append(0.0, ca.collocation_points(d, "legendre"))
+        tau_root = collocation_coefficients(d)[0]
         t = np.append((np.arange(N)[:, None] + tau_root[None, :]).ravel() * h, N * h)
         x = np.concatenate([np.concatenate([X[:, :N, None], Xc.reshape(NX, N, d)], axis=2)
                             .reshape(NX, -1), X[:, N:]], axis=1).T
@@ -202,21 +202,6 @@ def planning_model() -> ca.Function:
     x_dot = ca.vertcat(eta_dot(x[:3], x[3:], CASADI),
                        nu_dot(x[3:], tau, p=PARAMS, ops=CASADI, inertia_scale=config.INERTIA_SCALE))
     return ca.Function("planning_model", [x, forces], [x_dot], ["x", "forces"], ["x_dot"])
-
-
-def _collocation_coefficients(tau_root: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """C[r, j]: derivative of Lagrange basis r at root j; D[r]: basis r at 1; B[r]: its integral over [0, 1]."""
-    d = len(tau_root) - 1
-    C, D, B = np.zeros((d + 1, d + 1)), np.zeros(d + 1), np.zeros(d + 1)
-    for r in range(d + 1):
-        basis = np.poly1d([1.0])
-        for m in range(d + 1):
-            if m != r:
-                basis *= np.poly1d([1.0, -tau_root[m]]) / (tau_root[r] - tau_root[m])
-        D[r] = basis(1.0)
-        C[r] = np.polyder(basis)(tau_root)
-        B[r] = np.polyint(basis)(1.0)
-    return C, D, B
 
 
 def _shift(vector: np.ndarray, blocks: list[_Block], intervals: float) -> np.ndarray:

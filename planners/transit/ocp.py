@@ -23,10 +23,11 @@ from functools import cache
 import casadi as ca
 import numpy as np
 
+from planners.collocation import collocation_coefficients
 from planners.transit.config import IPOPT_MAX_ITER, IPOPT_TOL, MAX_HALF_PLANES
 from planners.transit.cost import stage_cost
 from planners.transit.model import bound_velocity_and_force, planning_dynamics
-from planners.transit.transcription import (Collocation, Method, collocation_coefficients, collocation_states, discretize,
+from planners.transit.transcription import (Collocation, Method, collocation_states, discretize,
                                             set_state_guess)
 
 

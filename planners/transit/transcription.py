@@ -20,6 +20,8 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
+from planners.collocation import collocation_coefficients
+
 
 @dataclass(frozen=True)
 class Collocation:
@@ -76,21 +78,6 @@ def discretize(opti: ca.Opti, method: Method, f: Callable, L: Callable, X, U, h,
     ends, costs = interval(X[:, :-1], U, *spread)
     opti.subject_to(ca.vec(X[:, 1:] - ends) == 0)
     return Discretization(ca.sum2(costs), X, X)
-
-
-def collocation_coefficients(degree: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """tau = [0, Legendre roots]; C[j, r] = l_j'(tau_r), D[j] = l_j(1), B[j] = int_0^1 l_j (Lagrange basis l_j)."""
-    tau = np.array([0.0] + ca.collocation_points(degree, "legendre"))
-    C, D, B = np.zeros((degree + 1, degree + 1)), np.zeros(degree + 1), np.zeros(degree + 1)
-    for j in range(degree + 1):
-        basis = np.poly1d([1.0])
-        for r in range(degree + 1):
-            if r != j:
-                basis *= np.poly1d([1.0, -tau[r]]) / (tau[j] - tau[r])
-        D[j] = basis(1.0)
-        C[j] = np.polyder(basis)(tau)
-        B[j] = np.polyint(basis)(1.0)
-    return tau, C, D, B
 
 
 def set_state_guess(opti: ca.Opti, d: Discretization, X_guess: np.ndarray) -> None:

@@ -17,9 +17,10 @@ from control.dp import DPController, Setpoint
 from planners.convex_set import ConvexSet
 from planners.docking import DockingMPC, DockingProblem
 from planners.types import PlanResult, Trajectory
+from maps.geometry import boundary_segments
+from sim.lidar import Lidar
 from sim.plant import Plant, SimState, ThrusterCmd
 from sim.wind import WindField, WindSettings
-from tests.utils.lidar import scan
 from vessel.footprint import footprint_ned
 
 PLANT_STEP_S = 0.05
@@ -63,14 +64,16 @@ def run_docking(problem: DockingProblem, start, duration_s: float, *, obstacles:
     plant, controller, mpc = Plant(), DPController(), DockingMPC(problem, replan_period_s=replan_period_s)
     wind_field = WindField(wind, np.random.default_rng(seed))
     solid = shapely.union_all([problem.harbour.land, *obstacles])
-    seen = shapely.union_all([problem.harbour.land.intersection(problem.harbour.boundary), *obstacles])
+    seen = boundary_segments(shapely.union_all([problem.harbour.land.intersection(problem.harbour.boundary),
+                                                *obstacles]))
+    lidar, lidar_rng = Lidar(), np.random.default_rng(seed + 1)
     shapely.prepare(solid)
     state, allocation, run = SimState(eta=np.asarray(start, float)), None, DockingRun()
     hold = Setpoint.hold(state.eta)
     for k in range(round(duration_s / LOOP_PERIOD_S)):
         t = k * LOOP_PERIOD_S
         if mpc.due(t):
-            points = scan(state.eta[:2], seen)
+            points = lidar.scan(state.eta, seen, lidar_rng).points_ned
             run.starts.append((t, state.eta, state.nu))
             run.results.append(mpc.replan(t, state.eta, state.nu, points))
             run.sets.append(mpc.convex_set)
