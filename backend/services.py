@@ -58,6 +58,8 @@ class Services:
     """Missions kept in the database and recorded to MCAP, beyond the runner's memory."""
     states: dict[str, VesselState] = field(default_factory=dict)
     """The latest public state per vessel, made once per navigation message."""
+    state_json: dict[str, bytes] = field(default_factory=dict)
+    """The same, serialised once for every GET that reads it before the next message."""
     _plans_sent: dict[str, object] = field(default_factory=dict)
     """The plan last sent to clients, per vessel: a plan goes out once, when it is new."""
 
@@ -111,6 +113,7 @@ class Services:
         a second it also refreshes a running mission's document (its metrics move continuously)."""
         if kind == "nav":
             state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour, self.runner)
+            self.state_json[vessel] = state.model_dump_json().encode()
             payload = {"type": "state", **state.model_dump(mode="json")}
             mission = self.runner.current(vessel)
             if mission is not None and mission.running and round(message.t * 10) % 10 == 0:

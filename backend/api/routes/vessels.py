@@ -1,6 +1,6 @@
 from __future__ import annotations
 
-from fastapi import APIRouter, HTTPException, status
+from fastapi import APIRouter, HTTPException, Response, status
 
 from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
 from backend.api.schemas import ManualCommandRequest, SafeModeRequest, VesselModePublic, VesselState
@@ -18,16 +18,17 @@ async def list_vessels(services: ServicesDep, _role: CurrentObserver) -> list[st
 
 @router.get("/{vessel_id}/state", response_model=VesselState,
             responses={404: {"description": "Unknown vessel"}, 503: {"description": "No navigation yet"}})
-async def get_vessel_state(vessel_id: str, services: ServicesDep, _role: CurrentObserver) -> VesselState:
+async def get_vessel_state(vessel_id: str, services: ServicesDep, _role: CurrentObserver) -> Response:
     """The latest navigation, thruster state and wind heard on the bus."""
     if vessel_id not in services.telemetry.vessels:
         raise HTTPException(status.HTTP_404_NOT_FOUND,
                             f"Unknown vessel '{vessel_id}'; GET /api/v1/vessels lists the known ones.")
-    state = services.states.get(vessel_id)
+    state = services.state_json.get(vessel_id)
     if state is None:
         raise HTTPException(status.HTTP_503_SERVICE_UNAVAILABLE,
                             f"No navigation from '{vessel_id}' has arrived yet; try again in a second.")
-    return state
+    # Serialised once per navigation message, not once per request: a console polls this often.
+    return Response(state, media_type="application/json")
 
 
 def _runner_vessel(vessel_id: str, services: Services) -> str:
