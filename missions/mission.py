@@ -19,7 +19,7 @@ from typing import Callable, Literal
 
 from control.dp import Setpoint
 from missions import config
-from missions.legs import Leg
+from missions.legs import Leg, LegKind
 from missions.machine import api_names, build, describe
 from missions.phases import Context, Phase, Refusal, Step, phases_for
 
@@ -102,7 +102,10 @@ class Mission:
         if self.state != "Ready" or self.started_t is not None:
             return Refusal(f"Mission {self.id} is {self.state}, not Ready; only a Ready mission starts.")
         self.ctx.now, self.ctx.nav = now, nav
-        for phase in (self.phases[self.legs[0].state], *self._first_plan()):
+        # A transit first leg (a waypoint mission) waits for the plan this start begins, as Transit1
+        # waits in a crossing: its entry is the join, not a precondition of starting.
+        first = [] if self.legs[0].kind is LegKind.TRANSIT else [self.phases[self.legs[0].state]]
+        for phase in (*first, *self._first_plan()):
             refusal = phase.check(self.ctx)
             if refusal is not None:
                 return refusal

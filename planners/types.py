@@ -66,8 +66,12 @@ class Trajectory:
         return float(np.sum(0.5 * (power[1:] + power[:-1]) * np.diff(self.t)) / JOULES_PER_WH)
 
     def sample(self, t: float) -> TrajectoryPoint:
-        """Linear interpolation between samples; before the start and after the end, its end states."""
-        t = float(np.clip(t, self.t[0], self.t[-1]))
+        """Linear interpolation between samples. Before the start, the first state; from the end on, the
+        end pose held, at rest and unaccelerated: a plan's last acceleration (a collocation end's braking)
+        would otherwise stay in the DP's feed-forward and cancel its pull towards the pose."""
+        if t >= self.t[-1]:
+            return TrajectoryPoint(eta=self.eta[-1].copy(), nu=np.zeros(3), nu_dot=np.zeros(3))
+        t = float(max(t, self.t[0]))
 
         def at(values: np.ndarray) -> np.ndarray:
             return np.array([np.interp(t, self.t, column) for column in values.T])

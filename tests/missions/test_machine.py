@@ -16,6 +16,7 @@ from missions.trials import DOCK, TRANSIT, UNDOCK
 from tests.missions.conftest import RIVER_DOCK, RIVER_START, RIVER_TRANSIT, RIVER_UNDOCK
 from tests.utils.kinematic import KinematicVessel
 from tests.utils.planners import FakeTransit, failing_transit, fake_planners
+from tests.utils.waiting import wait_for
 
 PAPER_H_LEGS = crossing_legs(UNDOCK, TRANSIT, DOCK)
 RIVER_LEGS = crossing_legs(RIVER_UNDOCK, RIVER_TRANSIT, RIVER_DOCK)
@@ -91,7 +92,7 @@ def test_each_phase_refuses_entry_in_one_sentence(ravnkloa, kinematic, state):
 def test_a_waypoint_mission_refuses_to_start_without_navigation(kinematic):
     vessel = kinematic(legs=waypoint_legs([(0.0, 0.0, 0.0)]))
     vessel.mission.ctx.nav = None
-    assert vessel.mission.start(0.0, None).reason == "Transit: navigation is lost, so the vessel's pose is unknown."
+    assert vessel.mission.start(0.0, None).reason == "PlanTransit: navigation is lost, so the vessel's pose is unknown."
     assert vessel.mission.state == "Ready" and vessel.mission.started_t is None
 
 
@@ -109,7 +110,9 @@ def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
     assert math.dist(vessel.eta[:2], RIVER_UNDOCK[:2]) < 0.01  # arrived, and waiting there
     assert events.count("Transit1: the transit plan is not ready.") == 1  # said once, not at 10 Hz
     release.set()
-    assert vessel.run_until(lambda: vessel.mission.state == "Transit1", 10.0)
+    # The plan comes from a worker thread in wall time; tick on (0.1 s a poll) until it is taken in.
+    assert wait_for(lambda: vessel.run_until(lambda: vessel.mission.state == "Transit1", 0.1), timeout_s=10.0,
+                    what="Transit1 once its plan is in")
 
 
 def test_plans_that_stop_short_while_the_vessel_closes_in_are_not_a_blocked_undock(kinematic):

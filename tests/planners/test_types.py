@@ -31,3 +31,16 @@ def test_length_duration_and_energy():
 def test_a_result_is_usable_only_when_solved_with_a_trajectory(status):
     assert bool(PlanResult(status, _straight())) is (status in (PlanStatus.EXACT, PlanStatus.APPROXIMATE))
     assert not PlanResult(status, None)
+
+
+def test_past_the_end_the_pose_is_held_at_rest_without_acceleration():
+    """A transit plan ends 'at rest' still braking (its last nu_dot); carried on, that feed-forward
+    held the vessel 8 m short of a waypoint against the DP's pull."""
+    braking = Trajectory(t=np.array([0.0, 1.0]), eta=np.array([[0.0, 0.0, 0.0], [0.5, 0.0, 0.0]]),
+                         nu=np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]),
+                         nu_dot=np.array([[-1.0, 0.0, 0.0], [-0.4, 0.0, 0.0]]), tau=np.zeros((2, 3)))
+    for t in (1.0, 30.0):
+        end = braking.sample(t)
+        np.testing.assert_allclose(end.eta, [0.5, 0.0, 0.0])
+        np.testing.assert_allclose(np.r_[end.nu, end.nu_dot], np.zeros(6))
+    np.testing.assert_allclose(braking.sample(0.5).nu_dot, [-0.7, 0.0, 0.0])

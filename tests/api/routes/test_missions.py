@@ -76,6 +76,24 @@ def test_start_crossing(api, operator, observer):
     assert state["mission"] == {"id": mission_id, "state": "Undock"}
 
 
+def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
+    """A waypoint mission waits for its first leg's plan after the start, as Transit1 does in a crossing."""
+    api.post("/api/v1/sim/reset", json={"vessel": V, "pose": {"north": -155.0, "east": -430.0, "heading_deg": 0.0}},
+             headers=operator)
+    wait_for(lambda: abs(api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["pose"]["north"] + 155.0)
+             < 0.5, what="the vessel in open water")
+    waypoints = [{"north": -120.0, "east": -430.0, "heading_deg": 0.0}, {"north": -120.0, "east": -400.0, "heading_deg": 90.0}]
+    mission_id = create(api, operator, kind="waypoints", waypoints=waypoints).json()["id"]
+    assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
+    mission = wait_for(lambda: (m := api.get(f"/api/v1/missions/{mission_id}", headers=observer).json())["state"]
+                       in ("Finished", "Failed") and m, timeout_s=60, what="the mission's end")
+    assert mission["state"] == "Finished", mission["error"]
+    assert [e["state"] for e in mission["history"]] == ["Ready", "PlanTransit1", "PlanTransit2", "Transit1",
+                                                        "Transit2", "Finished"]
+    pose = api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["pose"]
+    assert abs(pose["north"] + 120.0) < 1.0 and abs(pose["east"] + 400.0) < 1.0
+
+
 def test_start_crossing_not_found(api, operator):
     response = api.post("/api/v1/missions/nope/start", headers=operator)
     assert response.status_code == 404
