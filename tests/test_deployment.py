@@ -1,5 +1,5 @@
 """docker-compose.yml stays true to the code, and its topology runs here without Docker: the
-simulator and the backend as separate OS processes over Zenoh on loopback."""
+simulator, the DP node and the backend as separate OS processes over Zenoh on loopback."""
 
 from __future__ import annotations
 
@@ -44,7 +44,7 @@ def test_dockerfile_copies_every_package():
         assert Path(ROOT / package).is_dir()
 
 
-def test_simulator_control_and_backend_as_separate_processes():
+def test_simulator_control_and_backend_as_separate_processes(tmp_path):
     """The compose topology on loopback: the vessel side (simulator, DP node) and the backend in three
     processes. The DP node holds the vessel against a wind set through the backend's API."""
     endpoint, port = loopback_endpoint(), free_port()
@@ -54,7 +54,8 @@ def test_simulator_control_and_backend_as_separate_processes():
             component("control", "--vessel", "milliampere", env=peer), \
             component("backend.run", env={**peer, "FERRY_EMBEDDED_SIM": "false", "FERRY_PORT": str(port),
                                           "FERRY_VISER_PORT": str(free_port()),
-                                          "FERRY_OPERATOR_TOKEN": "op", "FERRY_OBSERVER_TOKEN": "obs"}):
+                                          "FERRY_OPERATOR_TOKEN": "op", "FERRY_OBSERVER_TOKEN": "obs",
+                                          "FERRY_DATA_DIR": str(tmp_path)}):
         url = f"http://127.0.0.1:{port}/api/v1"
 
         def state():
@@ -73,3 +74,39 @@ def test_simulator_control_and_backend_as_separate_processes():
         held = wait_for(lambda: (s := state()) and s["t"] > t0 + 30.0 and s, timeout_s=30, what="30 s of sim time")
         assert abs(held["pose"]["north"] - 80.0) < 1.0 and abs(held["pose"]["east"] + 10.0) < 1.0
         assert sum(th["force_n"] for th in held["thrusters"]) > 20.0  # pushing against the wind
+
+
+def test_the_separate_processes_sail_a_waypoint_mission_end_to_end(tmp_path):
+    """Paper F's planner in the backend, the DP node and the simulator in their own processes."""
+    endpoint, port = loopback_endpoint(), free_port()
+    # Backend and DP node talk to each other (references), not only to the simulator: each peer
+    # listens too, so gossip can link them (in docker-compose the router does this).
+    peer = {"FERRY_ZENOH_CONNECT": endpoint}
+    operator = {"Authorization": "Bearer op"}
+    with component("sim", "--vessel", "milliampere", "--north", "-155", "--east", "-430", "--time-scale", "10",
+                   env={"FERRY_ZENOH_LISTEN": endpoint}), \
+            component("control", "--vessel", "milliampere", env={**peer, "FERRY_ZENOH_LISTEN": loopback_endpoint()}), \
+            component("backend.run", env={**peer, "FERRY_ZENOH_LISTEN": loopback_endpoint(), "FERRY_EMBEDDED_SIM": "false", "FERRY_PORT": str(port),
+                                          "FERRY_VISER_PORT": "0", "FERRY_OPERATOR_TOKEN": "op",
+                                          "FERRY_OBSERVER_TOKEN": "obs", "FERRY_LOG_LEVEL": "warning",
+                                          "FERRY_DATA_DIR": str(tmp_path)}):
+        url = f"http://127.0.0.1:{port}/api/v1"
+
+        def get(path):
+            try:
+                response = httpx.get(f"{url}{path}", headers=operator, timeout=2.0)
+            except httpx.TransportError:
+                return None
+            return response.json() if response.status_code == 200 else None
+
+        wait_for(lambda: get("/vessels/milliampere/state"), timeout_s=30, what="state via the backend")
+        created = httpx.post(f"{url}/missions", headers=operator, json={
+            "vessel": "milliampere", "kind": "waypoints",
+            "waypoints": [{"north": -125.0, "east": -430.0, "heading_deg": 0.0}]}).json()
+        assert httpx.post(f"{url}/missions/{created['id']}/start", headers=operator).status_code == 200
+        mission = wait_for(lambda: (m := get(f"/missions/{created['id']}")) and m["state"] in ("Finished", "Failed")
+                           and m, timeout_s=120, what="the waypoint mission's end")
+        assert mission["state"] == "Finished", mission["error"]
+        pose = get("/vessels/milliampere/state")["pose"]
+        assert abs(pose["north"] + 125.0) < 1.0 and abs(pose["east"] + 430.0) < 1.0
+        assert 25.0 < mission["metrics"]["distance_m"] < 40.0 and mission["metrics"]["energy_wh"] > 0
