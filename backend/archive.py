@@ -52,6 +52,8 @@ class MissionArchive:
         return self.recordings / f"{mission_id}.mcap"
 
     def close(self) -> None:
+        """Stop keeping: from here on the runner's transitions (its own shutdown's) are not stored."""
+        self.runner.on_transition.remove(self.keep)
         for recorder in self._recorders.values():
             recorder.stop()
 

@@ -150,8 +150,10 @@ class Services:
                                  "is it running?") from error
 
     def close(self) -> None:
-        self.runner.close()
+        # The archive first: a mission the runner's shutdown cuts short is kept as under way, so the
+        # next start says it was interrupted, not an internal error of the shutdown itself.
         self.archive.close()
+        self.runner.close()
         for node in self.control_nodes:
             node.close()
         if self.simulator is not None:

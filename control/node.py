@@ -104,6 +104,11 @@ class ControlNode:
                 self._manual = None  # a command given in an earlier safe mode must not act in a later one
             self._vessel_mode = mode.mode
 
+    @property
+    def manual(self) -> ManualCommand | None:
+        """The manual command the node holds (it acts only in safe mode)."""
+        return self._manual
+
     def _on_manual(self, _key: str, command: ManualCommand) -> None:
         with self._lock:
             self._manual, self._manual_since = command, None

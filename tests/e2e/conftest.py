@@ -43,7 +43,9 @@ class Backend:
         if state["mode"] == "safe":
             self.api.post(f"/vessels/{VESSEL}/rearm").raise_for_status()
         elif state["mode"] == "auto":
-            self.api.post(f"/missions/{state['mission']['id']}/abort").raise_for_status()
+            aborted = self.api.post(f"/missions/{state['mission']['id']}/abort")
+            if aborted.status_code != 409:  # 409: it ended on its own since the state was read
+                aborted.raise_for_status()
         if pose is None:
             first_berth = next(f for f in self.harbour()["features"] if f["properties"]["kind"] == "berth")
             self.api.post("/sim/reset", json={"vessel": VESSEL, "berth": first_berth["properties"]["id"]}).raise_for_status()

@@ -59,6 +59,8 @@ def test_safe_mode_from_every_state(ravnkloa, harness_factory, state):
     # A dead-man command acts for its hold time of vessel time, then the thrusters idle again.
     assert harness.runner.manual(V, surge=150.0, sway=0.0, yaw=0.0, hold_s=6.0) is None
     sent_t = harness.sim.t
+    # As with the mode above: the sim does not wait for the bus, so let the command arrive first.
+    wait_for(lambda: harness.node.manual is not None, what="the manual command at the DP node")
     harness.run_for(8.0)
     wait_for(lambda: harness.commands[-1].t >= sent_t + 7.9, what="the node's commands")
     pushing = "".join("1" if sum(th.force for th in c.thrusters) > 0.0 else "0"
