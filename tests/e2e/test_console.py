@@ -98,7 +98,12 @@ def test_waypoints_drag_to_move_and_right_click_to_delete(console: Page, backend
     console.mouse.move(*screen_point(console, second[0], second[1] + 15.0), steps=8)
     console.mouse.up()
     bearing, length = re.fullmatch(r"(\d{3})° · ([\d.]+) m", legs.nth(1).inner_text()).groups()
-    assert abs(int(bearing) - 45) <= 1 and abs(float(length) - 15 * math.sqrt(2)) <= 0.5
+    # The leg shown is the leg between where the waypoints now are (a pixel or two from the drop).
+    (n1, e1), (n2, e2) = (map(float, re.fullmatch(r"N (-?[\d.]+) E (-?[\d.]+)", p).groups())
+                          for p in console.locator("ol.waypoints li .wp-pos").all_inner_texts())
+    assert abs(int(bearing) - math.degrees(math.atan2(e2 - e1, n2 - n1)) % 360) <= 1
+    assert abs(float(length) - math.hypot(n2 - n1, e2 - e1)) <= 0.15
+    assert abs(int(bearing) - 45) <= 5 and abs(float(length) - 15 * math.sqrt(2)) <= 1.5  # north-east, longer
     screenshot(console, "2b-waypoints-edited")
 
     console.locator(".waypoint-marker").nth(0).click(button="right")
