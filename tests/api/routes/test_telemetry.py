@@ -39,9 +39,9 @@ def test_events_reach_the_stream(client, operator):
     with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
         client.app.state.services.bus.publish(keys.event("milliampere"), Event(
             t=1.0, level="warning", source="test", message="Something to see."))
-        for _ in range(200):
+        for _ in range(200):  # the DP node has events of its own: wait for this one
             message = json.loads(ws.receive_text())
-            if message["type"] == "event":
+            if message["type"] == "event" and message["source"] == "test":
                 break
     assert message == {"type": "event", "t": 1.0, "level": "warning", "source": "test", "message": "Something to see."}
 
