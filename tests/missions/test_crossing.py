@@ -107,10 +107,6 @@ def test_to_berth_crossing_with_paper_g_docking_mpc(ravnkloa, with_docking_mpc):
     assert math.degrees(abs(wrap_angle(nav.psi - goal.psi))) <= 3.0
 
 
-@pytest.mark.xfail(reason="planners.docking: the MPC turns to the berth heading about 2.5 m off the quay and "
-                          "its convex set has no back-off margin (Paper G gives none), so DP's tracking error "
-                          "puts a hull corner on the bank (0.0 m); missions leaves the margin to the planner",
-                   strict=False)
 def test_to_berth_crossing_with_paper_g_docking_mpc_keeps_clear(with_docking_mpc):
     harness, mission = with_docking_mpc
     assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
