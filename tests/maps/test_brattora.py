@@ -1,14 +1,12 @@
 """The Brattøra approximation against the field-trial poses of Paper H Table III (NED m, deg)."""
 
-import heapq
 import math
 
-import numpy as np
 import pytest
-import shapely
 from shapely.geometry import LineString, Point, Polygon
 
 from maps import load_map
+from tests.utils.planners import shortest_path
 from vessel.footprint import footprint_ned
 
 START, UNDOCK = (24.0, 31.0, -80.0), (80.0, -10.0, -135.0)
@@ -54,31 +52,10 @@ def test_breakwater_separates_the_inner_harbour_from_open_water(brattora):
 @pytest.mark.parametrize("leg", [(UNDOCK, TRANSIT_1), (REORIENT, TRANSIT_2)])
 def test_each_transit_leg_is_about_500_m_of_sailing(brattora, leg):
     start, goal = leg
-    assert 480.0 < _sailing_distance(brattora.water, start[:2], goal[:2], CLEARANCE_M) < 560.0
+    path = shortest_path(brattora, start[:2], goal[:2], CLEARANCE_M)
+    assert path is not None and 480.0 < LineString(path).length < 560.0
 
 
 def _footprint(pose):
     north, east, psi_deg = pose
     return footprint_ned(north, east, math.radians(psi_deg))
-
-
-def _sailing_distance(water, start, goal, clearance):
-    """Shortest path with this clearance from land: Dijkstra on the visibility graph of the eroded water."""
-    free = water.buffer(-clearance, join_style="mitre")
-    reach = free.buffer(1e-6)
-    shapely.prepare(reach)
-    nodes = list(dict.fromkeys([tuple(start), tuple(goal)] + [tuple(c) for c in shapely.get_coordinates(free)]))
-    best, heap, done = {0: 0.0}, [(0.0, 0)], set()
-    while heap:
-        length, i = heapq.heappop(heap)
-        if i == 1:
-            return length
-        if i in done:
-            continue
-        done.add(i)
-        for j in set(range(len(nodes))) - done:
-            step = LineString([nodes[i], nodes[j]])
-            if reach.covers(step) and length + step.length < best.get(j, np.inf):
-                best[j] = length + step.length
-                heapq.heappush(heap, (best[j], j))
-    return np.inf
