@@ -68,7 +68,3 @@ class Broadcaster:
 
     def disconnect(self, client: Client) -> None:
         self._clients.discard(client)
-
-    @property
-    def client_count(self) -> int:
-        return len(self._clients)

@@ -54,10 +54,6 @@ class Recorder:
                 self._file.close()
             self._writer = self._file = None
 
-    @property
-    def recording(self) -> bool:
-        return self._writer is not None
-
     def _on_sample(self, key: str, payload: bytes) -> None:
         now = time.time_ns()
         with self._lock:

@@ -11,7 +11,7 @@ from typing import Callable
 from pydantic import BaseModel
 
 from bus import keys
-from bus.messages import ActuatorState, Clock, Event, LidarScan, Nav, Traffic, Wind
+from bus.messages import ActuatorState, Event, LidarScan, Nav, Traffic, Wind
 from bus.session import Bus
 
 LIDAR_EVERY = 5
@@ -30,16 +30,13 @@ class VesselTelemetry:
 class Telemetry:
     def __init__(self, bus: Bus, vessels: list[str]):
         self.vessels: dict[str, VesselTelemetry] = {v: VesselTelemetry() for v in vessels}
-        self.clock: Clock | None = None
         self.wind: Wind | None = None
-        self.traffic: Traffic | None = None
         self._scans: dict[str, int] = {}
         self.listeners: list[Listener] = []
         bus.subscribe(f"{keys.ROOT}/*/nav", Nav, self._on_nav)
         bus.subscribe(f"{keys.ROOT}/*/actuators/state", ActuatorState, self._on_actuators)
         bus.subscribe(f"{keys.ROOT}/*/event", Event, self._on_event)
         bus.subscribe(f"{keys.ROOT}/*/lidar", LidarScan, self._on_lidar)
-        bus.subscribe(keys.CLOCK, Clock, lambda _key, clock: setattr(self, "clock", clock))
         bus.subscribe(keys.WIND, Wind, lambda _key, wind: setattr(self, "wind", wind))
         bus.subscribe(keys.TRAFFIC, Traffic, self._on_traffic)
 
@@ -62,7 +59,6 @@ class Telemetry:
         self._notify(key, "event", event)
 
     def _on_traffic(self, key: str, traffic: Traffic) -> None:
-        self.traffic = traffic
         self._notify(key, "traffic", traffic)
 
     def _on_lidar(self, key: str, scan: LidarScan) -> None:
