@@ -1,6 +1,7 @@
 """A harbour map in the local NED frame: land, boundary, water and berths, ready for planners.
 
     HarbourMap.water            boundary minus land (shapely)
+    HarbourMap.transit_clearance_m   the map's own transit clearance r_c (m), or None for the planner's default
     HarbourMap.edges            (N, 2, 2) segments bounding the water: coast and map boundary, for planners
     HarbourMap.land_edges       (N, 2, 2) coast segments only, what a lidar can see
     HarbourMap.is_in_water(footprint (k, 2)) -> bool
@@ -51,6 +52,9 @@ class HarbourMap:
     boundary: Polygon
     berths: dict[str, Berth]
     source: dict  # the GeoJSON file as stored (WGS84)
+    transit_clearance_m: float | None = None
+    """r_c for the transit planner in this harbour, m; None: the planner's default (Paper F's 10 m,
+    planners.transit), which maps/ does not know, as maps never imports planners."""
 
     @cached_property
     def water(self) -> Polygon | MultiPolygon:

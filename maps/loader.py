@@ -4,8 +4,8 @@
     load_map(map_id) -> HarbourMap        raises MapNotFound for an unknown id
     read_map(path) -> HarbourMap          raises MapError naming the offending feature
 
-File shape: a FeatureCollection with top-level "name", "description" and "origin": {"lat", "lon"}
-(degrees); features with properties.kind "land" (Polygon/MultiPolygon), "boundary" (one Polygon) or
+File shape: a FeatureCollection with top-level "name", "description", "origin": {"lat", "lon"}
+(degrees) and, optionally, "transit_clearance_m" (the transit planner's r_c here, m); features with properties.kind "land" (Polygon/MultiPolygon), "boundary" (one Polygon) or
 "berth" (Point with "id", "name", "heading_deg").
 """
 
@@ -57,6 +57,7 @@ def load_map(map_id: str) -> HarbourMap:
 def read_map(path: Path) -> HarbourMap:
     source = json.loads(path.read_text())
     origin = _origin(source, path.name)
+    clearance = _transit_clearance(source, path.name)
     land, boundaries, berths = [], [], {}
     for index, feature in enumerate(source.get("features", [])):
         kind, label = _kind_and_label(feature, index, path.name)
@@ -74,7 +75,8 @@ def read_map(path: Path) -> HarbourMap:
         raise MapError(f"{path.name} has {len(boundaries)} boundary features; give it exactly one.")
     harbour = HarbourMap(id=path.stem, name=source.get("name", path.stem), origin=origin,
                          land=MultiPolygon(shapely.get_parts(shapely.union_all(land)).tolist()),
-                         boundary=boundaries[0], berths=berths, source=source)
+                         boundary=boundaries[0], berths=berths, source=source,
+                         transit_clearance_m=clearance)
     _check_berths_in_water(harbour, path.name)
     return harbour
 
@@ -92,6 +94,16 @@ def _origin(source: dict, file_name: str) -> Origin:
     if not (-90 <= lat <= 90 and -180 <= lon <= 180):
         raise MapError(f"{file_name} has origin ({lat}, {lon}) outside [-90, 90] x [-180, 180] degrees.")
     return Origin(lat, lon)
+
+
+def _transit_clearance(source: dict, file_name: str) -> float | None:
+    if "transit_clearance_m" not in source:
+        return None
+    value = source["transit_clearance_m"]
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+        raise MapError(f"{file_name} has transit_clearance_m {value!r}; give a positive number of metres, "
+                       "or leave it out for the planner's default.")
+    return float(value)
 
 
 def _kind_and_label(feature: dict, index: int, file_name: str) -> tuple[str, str]:

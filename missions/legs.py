@@ -22,7 +22,8 @@ from shapely.geometry import Point
 from shapely.ops import nearest_points
 
 from maps.harbour import HarbourMap
-from missions.config import STANDOFF_MAX_M, UNDOCK_CLEARANCE_M
+from missions.config import STANDOFF_MARGIN_M, STANDOFF_MAX_M
+from planners.transit import map_clearance
 from vessel.footprint import footprint_ned
 
 SAME_POSITION_M = 0.5
@@ -95,9 +96,9 @@ def _numbered(kinds) -> tuple[Leg, ...]:
 
 def to_berth_poses(harbour: HarbourMap, eta: np.ndarray, berth_id: str):
     """Poses for a crossing from the berth nearest `eta` to `berth_id`: out from each quay to the first
-    pose UNDOCK_CLEARANCE_M clear of land (the transit planner's start and goal), the undock pose
-    facing the approach pose and the approach pose facing as the berth does; then dock at the berth.
-    Raises ValueError with a sentence if a berth has no such pose."""
+    pose the map's transit clearance plus STANDOFF_MARGIN_M clear of land (the transit planner's start
+    and goal), the undock pose facing the approach pose and the approach pose facing as the berth does;
+    then dock at the berth. Raises ValueError with a sentence if a berth has no such pose."""
     goal = harbour.berths[berth_id]
     start = min(harbour.berths.values(), key=lambda b: math.hypot(b.north - eta[0], b.east - eta[1]))
     if start.id == goal.id:
@@ -110,6 +111,7 @@ def to_berth_poses(harbour: HarbourMap, eta: np.ndarray, berth_id: str):
 
 def _standoff(harbour: HarbourMap, berth) -> tuple[float, float]:
     """The nearest point straight out from the quay (away from the nearest land) with the clearance."""
+    clearance = map_clearance(harbour) + STANDOFF_MARGIN_M
     here = Point(berth.north, berth.east)
     nearest = nearest_points(harbour.land, here)[0]
     away = np.array([here.x - nearest.x, here.y - nearest.y])
@@ -117,8 +119,8 @@ def _standoff(harbour: HarbourMap, berth) -> tuple[float, float]:
     for distance in np.arange(1.0, STANDOFF_MAX_M + 1.0, 1.0):
         north, east = berth.north + distance * away[0], berth.east + distance * away[1]
         clear = harbour.land.distance(Point(north, east))
-        if clear >= UNDOCK_CLEARANCE_M and hull_in_water(harbour, (north, east, berth.psi)):
+        if clear >= clearance and hull_in_water(harbour, (north, east, berth.psi)):
             return float(north), float(east)
-    raise ValueError(f"Berth '{berth.id}' has no water {UNDOCK_CLEARANCE_M:g} m clear of land within "
+    raise ValueError(f"Berth '{berth.id}' has no water {clearance:g} m clear of land within "
                      f"{STANDOFF_MAX_M:g} m of it; give the crossing's poses explicitly.")
 

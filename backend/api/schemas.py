@@ -257,8 +257,9 @@ class TransitPlanCreate(Schema):
     start: Pose
     goal: Pose
     wind: WindPublic | None = Field(None, description="the wind to plan for (its gusts are ignored); none: calm")
-    clearance_m: float = Field(10.0, ge=0.0, le=100.0,
-                               description="r_c: the control origin keeps this far from land (Paper F: 10 m)")
+    clearance_m: float | None = Field(None, ge=0.0, le=100.0,
+                                      description="r_c: the control origin keeps this far from land; none: "
+                                                  "the map's transit_clearance_m, else Paper F's 10 m")
     time_budget_s: float = Field(60.0, gt=0.0, le=600.0,
                                  description="wall-clock budget; a plan not done by then has status 'timeout'")
 

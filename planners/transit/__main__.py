@@ -16,7 +16,6 @@ import math
 import numpy as np
 
 from maps import load_map
-from planners.transit.config import CLEARANCE_M
 from planners.transit.corridor import corridor
 from planners.transit.planner import Pipeline, plan_transit
 from planners.transit.plot import draw_plan
@@ -35,7 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--start", required=True, type=_pose, help="NORTH,EAST,HEADING_DEG")
     parser.add_argument("--goal", required=True, type=_pose, help="NORTH,EAST,HEADING_DEG")
     parser.add_argument("--wind", default="0,0", help="SPEED,FROM_DEG (m/s, deg)")
-    parser.add_argument("--clearance", type=float, default=CLEARANCE_M, help="r_c, m")
+    parser.add_argument("--clearance", type=float, help="r_c, m (default: the map's, else Paper F's 10 m)")
     parser.add_argument("--pipeline", default=Pipeline.PAPER_F.value, choices=[p.value for p in Pipeline])
     parser.add_argument("--deadline", type=float, default=math.inf, help="wall-clock budget, s")
     parser.add_argument("--plot", help="write a PNG of the plan here")
@@ -56,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
         trajectory = result.trajectory if result else None
         # a few of the corridor's regions, at evenly spaced points of the plan
         regions = corridor(harbour, trajectory.eta[::120, :2]) if trajectory is not None else ()
-        draw_plan(harbour, args.plot, clearance_m=args.clearance, trajectory=trajectory, corridor=regions)
+        draw_plan(harbour, args.plot, clearance_m=problem.clearance_m, trajectory=trajectory, corridor=regions)
         print(f"plot {args.plot}")
     return 0 if result else 1
 

@@ -1,6 +1,7 @@
 """The transit planning query (OMPL's problem): map, start and goal poses, wind, clearance.
 
-    TransitProblem(harbour, start, goal, wind_ne=(0, 0), clearance_m=r_c)
+    TransitProblem(harbour, start, goal, wind_ne=(0, 0), clearance_m=None)   None: the map's r_c
+    map_clearance(harbour) -> m       the map's transit clearance, or Paper F's r_c = 10 m if it sets none
     check_poses(problem) -> (PlanStatus, sentence) | None     start/goal outside the map, on land, too near land
 """
 
@@ -24,7 +25,16 @@ class TransitProblem:
     start: np.ndarray                        # [north, east, psi] m, m, rad
     goal: np.ndarray
     wind_ne: tuple[float, float] = (0.0, 0.0)  # air velocity it blows towards, m/s (vessel.wind)
-    clearance_m: float = CLEARANCE_M          # r_c, Paper F §III-D; per map if its quays call for it
+    clearance_m: float | None = None          # r_c, Paper F §III-D; None: map_clearance(harbour)
+
+    def __post_init__(self):
+        if self.clearance_m is None:
+            object.__setattr__(self, "clearance_m", map_clearance(self.harbour))
+
+
+def map_clearance(harbour: HarbourMap) -> float:
+    """The r_c a transit in this harbour keeps: the map's own (maps/: `transit_clearance_m`), else Paper F's."""
+    return CLEARANCE_M if harbour.transit_clearance_m is None else harbour.transit_clearance_m
 
 
 def check_poses(problem: TransitProblem) -> tuple[PlanStatus, str] | None:

@@ -62,6 +62,19 @@ def box_source():
     return json.loads((DATA_DIR / "box_harbour.geojson").read_text())
 
 
+def test_transit_clearance_is_the_maps_own_or_none():
+    assert load_map("ravnkloa").transit_clearance_m == 5.0
+    assert load_map("brattora").transit_clearance_m is None  # the planner's default applies
+    assert load_map("ravnkloa").to_geojson("ned")["transit_clearance_m"] == 5.0
+
+
+@pytest.mark.parametrize("value", [0, -3.0, "10", True, None, float("nan")])
+def test_transit_clearance_that_is_not_a_positive_number_is_rejected(box_source, tmp_path, value):
+    box_source["transit_clearance_m"] = value
+    with pytest.raises(MapError, match=r"^bad.geojson has transit_clearance_m .*; give a positive number of metres"):
+        read_map(_write(box_source, tmp_path))
+
+
 def test_missing_origin_is_rejected(box_source, tmp_path):
     del box_source["origin"]
     with pytest.raises(MapError, match=r"bad.geojson has no top-level 'origin' \{lat, lon\}"):

@@ -28,7 +28,8 @@ def get_maps(_role: CurrentObserver) -> list[MapSummaryPublic]:
 @router.get("/{map_id}", responses={404: {"description": "Unknown map"}})
 def get_map(map_id: str, _role: CurrentObserver, frame: Literal["ned", "wgs84"] = "wgs84") -> dict:
     """GeoJSON FeatureCollection; features carry `properties.kind` (land, berth, boundary), berths
-    their `id`, `name` and `heading_deg`; `origin` is the NED frame's {lat, lon}."""
+    their `id`, `name` and `heading_deg`; `origin` is the NED frame's {lat, lon}; `transit_clearance_m`,
+    if the map sets one, is the transit planner's r_c there (else Paper F's 10 m)."""
     try:
         return load_map(map_id).to_geojson(frame)
     except MapNotFound as error:

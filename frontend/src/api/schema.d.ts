@@ -91,7 +91,8 @@ export interface paths {
         /**
          * Get Map
          * @description GeoJSON FeatureCollection; features carry `properties.kind` (land, berth, boundary), berths
-         *     their `id`, `name` and `heading_deg`; `origin` is the NED frame's {lat, lon}.
+         *     their `id`, `name` and `heading_deg`; `origin` is the NED frame's {lat, lon}; `transit_clearance_m`,
+         *     if the map sets one, is the transit planner's r_c there (else Paper F's 10 m).
          */
         get: operations["get_map_api_v1_maps__map_id__get"];
         put?: never;
@@ -940,10 +941,9 @@ export interface components {
         TransitPlanCreate: {
             /**
              * Clearance M
-             * @description r_c: the control origin keeps this far from land (Paper F: 10 m)
-             * @default 10
+             * @description r_c: the control origin keeps this far from land; none: the map's transit_clearance_m, else Paper F's 10 m
              */
-            clearance_m?: number;
+            clearance_m?: number | null;
             goal: components["schemas"]["Pose"];
             /**
              * Map

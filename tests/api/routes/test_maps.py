@@ -25,6 +25,11 @@ def test_get_map_in_either_frame(client, observer, frame):
     assert dock["properties"]["heading_deg"] == pytest.approx(138.7, abs=0.01)
 
 
+def test_get_map_gives_its_own_transit_clearance_if_it_has_one(client, observer):
+    assert client.get("/api/v1/maps/ravnkloa", headers=observer).json()["transit_clearance_m"] == 5.0
+    assert "transit_clearance_m" not in client.get("/api/v1/maps/brattora", headers=observer).json()
+
+
 def test_get_map_errors(client, observer):
     unknown = client.get("/api/v1/maps/atlantis", headers=observer)
     assert unknown.status_code == 404 and unknown.json()["detail"].startswith("There is no map 'atlantis'; use one of")

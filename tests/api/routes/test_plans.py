@@ -34,6 +34,8 @@ def test_plan_transit(client, observer):
      "The goal (-400.0, -500.0) is outside the map 'brattora'; give a pose inside its boundary."),
     (_leg((24.0, 31.0, -80.0), (-100.0, -500.0, 0.0)),
      "The start (24.0, 31.0) is 1.9 m from land or the map's edge, closer than the 10 m clearance; move it farther out."),
+    ({**OPEN_WATER, "map": "ravnkloa", "start": {"north": -46.0, "east": 0.0, "heading_deg": 0.0}},
+     "The start (-46.0, 0.0) is 4.0 m from land or the map's edge, closer than the 5 m clearance; move it farther out."),
     ({**OPEN_WATER, "map": "atlantis"},
      "There is no map 'atlantis'; use one of box_harbour, brattora, l_quay, narrow_channel, ravnkloa."),
 ])

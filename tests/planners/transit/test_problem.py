@@ -38,6 +38,16 @@ def test_clearance_is_per_problem():
     assert status is PlanStatus.INVALID_START and "closer than the 50 m clearance" in sentence
 
 
+def test_clearance_defaults_to_the_maps_own_else_paper_f():
+    ravnkloa, brattora = load_map("ravnkloa"), load_map("brattora")
+    quay = np.array([-44.0, 0.0, 0.0])  # 6 m off the Ravnkloa quay
+    assert TransitProblem(brattora, quay, quay).clearance_m == 10.0  # Paper F's r_c: brattora sets none
+    assert TransitProblem(ravnkloa, quay, quay + [60.0, 0.0, 0.0]).clearance_m == 5.0
+    assert check_poses(TransitProblem(ravnkloa, quay, quay + [60.0, 0.0, 0.0])) is None
+    status, sentence = check_poses(TransitProblem(ravnkloa, quay, quay + [60.0, 0.0, 0.0], clearance_m=10.0))
+    assert status is PlanStatus.INVALID_START and "6.0 m from land" in sentence
+
+
 def test_a_goal_on_the_start_is_refused():
     harbour = load_map("brattora")
     pose = np.array([-155.0, -430.0, 0.0])
