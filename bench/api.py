@@ -3,11 +3,17 @@
     python -m bench.api [--seconds 60]
 
 The backend runs as in `make run` (embedded simulator and DP node, time scale 1) in a child
-process. This process also joins the bus, so it knows when each nav message was published
-(loopback hop ~0.2 ms) and can time:
+process. This process only joins the bus, so it knows when each nav message was published
+(loopback hop ~0.2 ms) and when each DP command went out; the load runs in a process of its own,
+so its work never delays those timestamps (time.monotonic is the system-wide monotonic clock, the
+same in every process). It times:
 - delivery latency, simulator publish -> WebSocket client (goal p99 < 50 ms);
 - the DP node's command period meanwhile, as jitter from 100 ms (goal p99 < 20 ms);
-- GET /vessels/{id}/state latency at 500 req/s (goal p99 < 20 ms).
+- GET /vessels/{id}/state latency at 500 req/s (goal p99 < 20 ms), open loop: requests are due
+  at a fixed rate whatever the answers, and each is timed from when it was due, so a stalled
+  server is charged for the requests queued behind the stall. A plain asyncio client on
+  keep-alive connections: an HTTP client library costs ~2 ms of CPU a request, and at 500 req/s
+  that alone fills a core of this machine.
 """
 
 from __future__ import annotations
@@ -19,6 +25,8 @@ import os
 import subprocess
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
 
 import httpx
 import numpy as np
@@ -30,8 +38,11 @@ from bus.session import Bus, BusConfig
 
 PORT, ZENOH, VISER = 18765, "tcp/127.0.0.1:17765", 18766
 TOKEN = "bench"
+VESSEL = "milliampere"
 CLIENTS = 50
 GET_RATE_HZ, GET_SECONDS = 500, 10
+GET_CONNECTIONS = 32
+"""Keep-alive connections the GET load spreads over: at 20 ms a request, 500 req/s needs 10 busy."""
 
 
 def percentiles(values, unit=1e3) -> str:
@@ -39,37 +50,59 @@ def percentiles(values, unit=1e3) -> str:
     return f"p50 {np.percentile(v, 50):6.2f} ms   p99 {np.percentile(v, 99):6.2f} ms   (n={len(v)})"
 
 
-async def websocket_clients(seconds: float, published: dict[float, float]) -> list[float]:
-    latencies: list[float] = []
+def websocket_clients(seconds: float) -> list[tuple[float, float]]:
+    """(nav time, when it arrived) for every state message each of the clients received."""
+    received: list[tuple[float, float]] = []
 
     async def client() -> None:
-        url = f"ws://127.0.0.1:{PORT}/api/v1/ws/telemetry?vessel=milliampere&token={TOKEN}"
+        url = f"ws://127.0.0.1:{PORT}/api/v1/ws/telemetry?vessel={VESSEL}&token={TOKEN}"
         async with websockets.connect(url, max_queue=None) as ws:
             end = time.monotonic() + seconds
             while time.monotonic() < end:
-                message = json.loads(await ws.recv())
-                sent = published.get(message.get("t")) if message["type"] == "state" else None
-                if sent is not None:
-                    latencies.append(time.monotonic() - sent)
+                text = await ws.recv()
+                arrived = time.monotonic()
+                if text.startswith('{"type": "state"'):  # only states are timed; lidar needs no parsing
+                    received.append((json.loads(text)["t"], arrived))
 
-    await asyncio.gather(*(client() for _ in range(CLIENTS)))
-    return latencies
+    async def clients() -> None:
+        await asyncio.gather(*(client() for _ in range(CLIENTS)))
+
+    asyncio.run(clients())
+    return received
 
 
-async def get_state_load() -> list[float]:
+def get_state_load() -> list[float]:
+    """Latency of each GET state, from when it was due, at GET_RATE_HZ for GET_SECONDS."""
+    request = (f"GET /api/v1/vessels/{VESSEL}/state HTTP/1.1\r\nHost: 127.0.0.1:{PORT}\r\n"
+               f"Authorization: Bearer {TOKEN}\r\n\r\n").encode()
     latencies: list[float] = []
-    async with httpx.AsyncClient(base_url=f"http://127.0.0.1:{PORT}/api/v1",
-                                 headers={"Authorization": f"Bearer {TOKEN}"}) as http:
-        async def one() -> None:
-            start = time.monotonic()
-            (await http.get("/vessels/milliampere/state")).raise_for_status()
-            latencies.append(time.monotonic() - start)
 
-        tasks, start = [], time.monotonic()
+    async def connection(due: asyncio.Queue) -> None:
+        reader, writer = await asyncio.open_connection("127.0.0.1", PORT)
+        while (t := await due.get()) is not None:
+            writer.write(request)
+            head = await reader.readuntil(b"\r\n\r\n")
+            if not head.startswith(b"HTTP/1.1 200"):
+                raise RuntimeError(f"GET state answered {head.splitlines()[0].decode()}")
+            length = next(int(line.split(b":")[1]) for line in head.split(b"\r\n")
+                          if line.lower().startswith(b"content-length:"))
+            await reader.readexactly(length)
+            latencies.append(time.monotonic() - t)
+        writer.close()
+
+    async def load() -> None:
+        due: asyncio.Queue = asyncio.Queue()
+        connections = [asyncio.create_task(connection(due)) for _ in range(GET_CONNECTIONS)]
+        start = time.monotonic() + 0.2  # the connections open first
         for k in range(GET_RATE_HZ * GET_SECONDS):
-            await asyncio.sleep(max(0.0, start + k / GET_RATE_HZ - time.monotonic()))
-            tasks.append(asyncio.create_task(one()))
-        await asyncio.gather(*tasks)
+            t = start + k / GET_RATE_HZ
+            await asyncio.sleep(max(0.0, t - time.monotonic()))
+            due.put_nowait(t)
+        for _ in connections:
+            due.put_nowait(None)
+        await asyncio.gather(*connections)
+
+    asyncio.run(load())
     return latencies
 
 
@@ -83,6 +116,11 @@ def wait_until_up() -> None:
     raise RuntimeError("the backend did not start")
 
 
+def jitter(commands: list[float], start: float, end: float) -> str:
+    periods = np.diff([c for c in commands if start <= c <= end])
+    return percentiles(np.abs(periods - 0.1))
+
+
 def main(seconds: float = 60.0) -> None:
     env = {**os.environ, "FERRY_PORT": str(PORT), "FERRY_ZENOH_LISTEN": ZENOH, "FERRY_VISER_PORT": str(VISER),
            "FERRY_OPERATOR_TOKEN": TOKEN, "FERRY_OBSERVER_TOKEN": TOKEN + "-obs", "FERRY_LOG_LEVEL": "warning",
@@ -92,16 +130,24 @@ def main(seconds: float = 60.0) -> None:
         wait_until_up()
         published: dict[float, float] = {}
         commands: list[float] = []
-        with Bus(BusConfig(listen=(), connect=(ZENOH,))) as bus:
-            bus.subscribe(keys.nav("milliampere"), Nav, lambda _k, nav: published.__setitem__(nav.t, time.monotonic()))
-            bus.subscribe(keys.actuators_cmd("milliampere"), ActuatorCmd, lambda _k, _c: commands.append(time.monotonic()))
-            ws_latency = asyncio.run(websocket_clients(seconds, published))
-            periods = np.diff(commands)
-            get_latency = asyncio.run(get_state_load())
-        print(f"API under load, {CLIENTS} WebSocket clients for {seconds:g} s, time scale 1")
+        # spawn, not fork: this process holds a Zenoh session, whose threads a fork would not copy.
+        with Bus(BusConfig(listen=(), connect=(ZENOH,))) as bus, \
+                ProcessPoolExecutor(1, mp_context=get_context("spawn")) as load:
+            bus.subscribe(keys.nav(VESSEL), Nav, lambda _k, nav: published.__setitem__(nav.t, time.monotonic()))
+            bus.subscribe(keys.actuators_cmd(VESSEL), ActuatorCmd, lambda _k, _c: commands.append(time.monotonic()))
+            load.submit(int).result()  # the worker is up before anything is timed
+            ws_start = time.monotonic()
+            received = load.submit(websocket_clients, seconds).result()
+            get_start = time.monotonic()
+            get_latency = load.submit(get_state_load).result()
+            get_end = time.monotonic()
+        ws_latency = [arrived - published[t] for t, arrived in received if t in published]
+        print(f"API under load, {CLIENTS} WebSocket clients for {seconds:g} s, time scale 1"
+              f" (load average {os.getloadavg()[0]:.1f})")
         print(f"  delivery, sim publish -> client (goal p99 < 50 ms):   {percentiles(ws_latency)}")
-        print(f"  DP command period jitter (goal p99 < 20 ms):          {percentiles(np.abs(periods - 0.1))}")
+        print(f"  DP command period jitter (goal p99 < 20 ms):          {jitter(commands, ws_start, get_start)}")
         print(f"  GET state at {GET_RATE_HZ} req/s (goal p99 < 20 ms):          {percentiles(get_latency)}")
+        print(f"  DP command period jitter meanwhile:                   {jitter(commands, get_start, get_end)}")
     finally:
         backend.terminate()
         backend.wait(timeout=10)
