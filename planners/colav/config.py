@@ -128,22 +128,32 @@ class ShortTermConfig:
     turn_rate: float = math.radians(8.0)     # rad/s, how fast a branch turns. Choice, within milliAmpere's ability
     acceleration: float = 0.3                # m/s², how fast a branch changes speed. Choice
     max_speed: float = MAX_SPEED
-    domain: tuple[float, float, float, float] = (metres(500.0), metres(150.0), metres(250.0), metres(150.0))
+    domain: tuple[float, float, float, float] = (metres(500.0), metres(250.0), metres(250.0), metres(150.0))
     """m, the COLREGs-shaped domain about a target in its own frame: [ahead, astern, starboard, port]
     (BC-MPC's non-symmetric domain, Paper D §5, "a smaller clearance when passing behind"). Choice of
     numbers: inside the mid-level's ellipse, so the short-term layer acts only when that one is
-    breached; the starboard side larger, so passing the target on its port side is favoured (Rules 14-15)."""
+    breached; the starboard side larger, so passing the target on its port side is favoured (Rules 14-15).
+    Astern 12.5 m rather than 7.5 m: a stand-on vessel that stopped for a target crossing ahead resumed
+    with 7.5 m and passed 10.6 m behind it, just outside the safety radius; 12.9 m with 12.5 m."""
     w_align: float = 1.0                     # Choice: per metre of mean distance from the mid-level plan
     w_avoid: float = 400.0                   # Choice: per unit of the deepest domain intrusion (0..1)
     w_collision: float = 1e5                 # Choice: a candidate that comes within the safety radius
     w_course: float = 5.0                    # Choice: per rad of course change from the previous choice (anti-chatter)
     w_speed: float = 5.0                     # Choice: per m/s of speed change from the previous choice
     w_port: float = 10.0
-    """Choice: per rad of port turn while a target is HO, GW, SO or EM (Rules 14, 15, 17(c): a stand-on
-    vessel acting should not turn to port for a vessel on her port side, which reference §7 #10 leaves
-    to the project). At 10 the stand-on emergency slows and turns about 30 deg to port behind the
-    target, as Paper D's S2 did, 11.7 m off. At 40 it turned starboard away and passed 18 m off, but
-    then crawled beside the target at the mid-level's least speed for 80 s before rejoining."""
+    """Choice: per rad of port turn while a target is HO, GW, SO or EM (Rules 14, 15): starboard is
+    favoured, not enforced."""
+    w_rule_17c: float = 1e5
+    """Choice: a port branch while a crossing target on the port side is an emergency costs as much as
+    a collision (w_collision), so it wins only if every other candidate comes inside the safety radius:
+    Rule 17(c)'s "shall, if the circumstances of the case admit, not alter course to port for a vessel
+    on her own port side", which reference §7 #10 leaves to the project (Paper D's S2 turned to port).
+    Starboard branches then cost w_port per rad as well, so the vessel slows down first (Rule 17 as the
+    thesis background reads it: starboard and/or slowing down): a starboard turn runs alongside a target
+    crossing to starboard. Measured (tests/planners/colav, crossing from port): with only w_port it
+    slowed and turned 32 deg to port behind the target, 11.7 m off; with the prohibition alone it turned
+    115 deg to starboard and crawled beside the target, 57 s lost; with both it stops, lets the target
+    pass ahead and passes 12.9 m astern of it, 12 s lost."""
     land_margin: float = 3.0                 # m, Choice: a candidate's centre keeps this far from land (half milliAmpere's length and 0.5 m)
 
 

@@ -10,7 +10,9 @@ at a fixed rate and then holding; plus the mid-level plan itself (§5's extra "d
 sample). Each costs (eq. 37) alignment with the mid-level plan, intrusion into a COLREGs-shaped domain
 about each target it must keep clear of (smaller astern and on the target's port side), a prohibitive
 but graded cost inside the safety radius, a transitional cost against changing the last choice, and a
-cost on port turns while a crossing or head-on target is about (Rules 14, 15, 17(c)). Targets the
+cost on port turns while a crossing or head-on target is about (Rules 14, 15), and in a stand-on
+emergency one as high as a collision on port turns (Rule 17(c)) with the same per-rad cost on
+starboard turns, so that slowing down comes first. Targets the
 ownship stands on (SO, overtaken) are left out until they turn into an emergency: Rule 17.
 """
 
@@ -29,6 +31,13 @@ from planners.types import Trajectory
 from vessel.angles import wrap_angle
 
 PORT_AVERSE = (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.STAND_ON, Situation.EMERGENCY)
+
+
+def rule_17c(s: TargetSituation) -> bool:
+    """COLREGs Rule 17(c): the ownship acts (an emergency) in a crossing with the target on her own
+    port side (the geometry a stand-on vessel has), so she shall, if the circumstances of the case
+    admit, not alter course to port."""
+    return s.situation is Situation.EMERGENCY and s.geometry is Situation.STAND_ON
 
 
 @dataclass(frozen=True)
@@ -94,6 +103,8 @@ class ShortTermLayer:
             cost += transitional
         if any(s.situation in PORT_AVERSE for s in situations):
             cost[1:] += cfg.w_port * np.maximum(-dchi, 0.0)
+        if any(rule_17c(s) for s in situations):  # no port turn, and slowing down before a starboard turn
+            cost[1:] += np.where(dchi < 0.0, cfg.w_rule_17c, cfg.w_port * dchi)
         best = int(np.argmin(cost))
         if best == 0:
             self._previous = None

@@ -9,6 +9,8 @@ classifier gave it (its first state other than SF and EM):
                 of it (Rules 15-16)
     stand-on / overtaken   no course or speed change while it is the only duty, until the emergency
                 (Rule 17 first part)
+    stand-on, in its emergency   no turn to port (by the heading) while the target is on the port side
+                (Rule 17(c); the circumstances of these scenarios admit a starboard turn or slowing down)
     overtaking  keeps clear: passes no nearer than the mid-level ellipse's lateral semi-axis (Rule 13)
     head-on, give-way and emergency   the manoeuvre is readily observable (Rule 8)
 Courses are over ground, from the body velocity; the nominal course is north (tests.utils.colav).
@@ -106,6 +108,8 @@ def evaluate(run: Run, cfg: ColavConfig = ColavConfig()) -> Evaluation:
             others = [np.isin(np.array(s), ACTIVE) for i, s in run.situations.items() if i != tid]
             alone = (states == role) & ~np.any(others, axis=0) if others else states == role
             verdicts.append(_stands_on(tid, chi, U, alone))
+        if role is Situation.STAND_ON and Situation.EMERGENCY in roles[tid]:
+            verdicts.append(_not_to_port(run, tid, states == Situation.EMERGENCY))
         acting = np.isin(states, (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.EMERGENCY))
         if acting.any():
             verdicts.append(_observable(tid, chi, U, acting))
@@ -152,6 +156,20 @@ def _stands_on(tid: str, chi: np.ndarray, U: np.ndarray, alone: np.ndarray) -> V
     passed = course_off <= STAND_ON_COURSE_RAD and speed_off <= STAND_ON_SPEED_M_S
     return Verdict(tid, "stands on", passed, f"course within {math.degrees(course_off):.1f} deg and speed within "
                    f"{speed_off:.2f} m/s for {alone.sum() / 10:.0f} s")
+
+
+def _not_to_port(run: Run, tid: str, acting: np.ndarray) -> Verdict:
+    """Judged by the heading: stopping, the course over ground swings with the DP's metre-scale lateral
+    corrections (tens of degrees at 0.5 m/s), while the bow, which the other vessel sees, stays put."""
+    psi = np.angle(np.exp(1j * run.eta[:, 2]))
+    d = run.targets[tid][:, :2] - run.eta[:, :2]
+    window = acting & (np.angle(np.exp(1j * (np.arctan2(d[:, 1], d[:, 0]) - psi))) < 0.0)
+    if not window.any():
+        return Verdict(tid, "no port turn (Rule 17(c))", True, "the target was never on the port side while acting")
+    most = float(np.min(psi[window]))
+    return Verdict(tid, "no port turn (Rule 17(c))", most >= -COURSE_CHANGE_RAD,
+                   f"heading {math.degrees(most):+.0f} deg at its most to port (port negative) while the target was "
+                   "on the port side")
 
 
 def _observable(tid: str, chi: np.ndarray, U: np.ndarray, acting: np.ndarray) -> Verdict:

@@ -7,7 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from dataclasses import replace
+
 from planners.colav import ColavConfig, Situation
+from planners.colav.config import ShortTermConfig
 from tests.utils.colav import SUITE, run
 from tests.utils.colav_drawing import draw_encounter
 from tests.utils.colreg_checks import evaluate
@@ -31,7 +34,7 @@ CHECKS = {
     "crossing from starboard (give way)": {"no collision", "turns to starboard", "passes astern", "readily observable"},
     "crossing from fine on the starboard bow (give way)": {"no collision", "turns to starboard", "passes astern",
                                                            "readily observable"},
-    "crossing from port (stand on)": {"no collision", "stands on", "readily observable"},
+    "crossing from port (stand on)": {"no collision", "stands on", "no port turn (Rule 17(c))", "readily observable"},
     "overtaking": {"no collision", "keeps clear"},
     "being overtaken": {"no collision", "stands on", "readily observable"},
 }
@@ -52,3 +55,12 @@ def test_scenario_is_collision_free_and_colregs_compliant(scenario):
     assert CHECKS.get(scenario.name, set()) <= {v.check for v in evaluation.verdicts}
     assert evaluation.passed, evaluation.failures()
     assert all(np.isfinite(result.mid_solve_s)) and len(result.mid_solve_s) >= scenario.duration_s / 15.0
+
+
+def test_the_evaluator_flags_a_port_turn_in_the_stand_on_emergency():
+    """Rule 17(c) with the short-term layer's prohibition switched off: it then turns to port behind
+    the target (as Paper D's S2 did), which the evaluator must catch."""
+    cfg = ColavConfig(short=replace(ShortTermConfig(), w_rule_17c=0.0))
+    scenario = next(s for s in SUITE if s.name == "crossing from port (stand on)")
+    verdict = next(v for v in evaluate(run(scenario, cfg), cfg).verdicts if v.check == "no port turn (Rule 17(c))")
+    assert not verdict.passed, verdict

@@ -81,3 +81,15 @@ def test_a_branch_that_would_run_aground_loses_to_one_that_stays_in_water(straig
     assert not choice.follows_mid  # the plan runs into the pier
     margin = water.buffer(-ShortTermConfig().land_margin)
     assert shapely.contains_xy(margin, choice.trajectory.eta[:, 0], choice.trajectory.eta[:, 1]).all()
+
+
+def test_a_stand_on_emergency_does_not_turn_to_port_for_a_target_on_the_port_side(straight):
+    """Rule 17(c). The target crosses from port, 10 s from the meeting point: with no side preferred
+    the layer would turn hard to port behind it; it stops on its course instead."""
+    crossing = TargetTrack("so", 15.0, -15.0, math.pi / 2, 1.5)
+    em = (TargetSituation("so", Situation.EMERGENCY, Situation.STAND_ON, Encounter(10.0, 0.0, 3.0), 21.2),)
+    choice = _layer().choose(0.0, ETA, START, straight, (crossing,), em)
+    assert not choice.follows_mid and choice.course_change >= 0.0 and choice.speed == 0.0
+    assert choice.clearance > SAFETY_RADIUS_M
+    unrestricted = ShortTermLayer(ShortTermConfig(w_rule_17c=0.0, w_port=0.0), SAFETY_RADIUS_M)
+    assert unrestricted.choose(0.0, ETA, START, straight, (crossing,), em).course_change < 0.0
