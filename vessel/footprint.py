@@ -13,8 +13,9 @@ def footprint_body(p: VesselParams = PARAMS) -> np.ndarray:
     return np.array([[hl, hb], [-hl, hb], [-hl, -hb], [hl, -hb]])
 
 
-def footprint_ned(north: float, east: float, psi: float, p: VesselParams = PARAMS) -> np.ndarray:
-    """Corners [north, east] of the footprint at a pose."""
+def footprint_ned(north, east, psi, p: VesselParams = PARAMS) -> np.ndarray:
+    """Corners [north, east] of the footprint at a pose, (4, 2); at n poses given as arrays, (n, 4, 2)."""
+    x, y = footprint_body(p).T
+    north, east, psi = (np.asarray(a, float)[..., None] for a in (north, east, psi))
     c, s = np.cos(psi), np.sin(psi)
-    R = np.array([[c, -s], [s, c]])
-    return footprint_body(p) @ R.T + np.array([north, east])
+    return np.stack([north + c * x - s * y, east + s * x + c * y], axis=-1)

@@ -113,7 +113,7 @@ class DockingMPC:
         if self.convex_set is None or self.trajectory is None or self.convex_set.contains(points).any():
             return candidate
         ahead = self.trajectory.t >= now
-        corners = np.concatenate([footprint_ned(*pose) for pose in self.trajectory.eta[ahead]])
+        corners = footprint_ned(*self.trajectory.eta[ahead].T).reshape(-1, 2)
         return accept_new_set(self.convex_set, candidate, corners)
 
     def _continuous(self, now: float, eta: np.ndarray) -> np.ndarray:

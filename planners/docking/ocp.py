@@ -159,7 +159,7 @@ class DockingOCP:
         self._warm = ca.nlpsol("docking_warm", "ipopt", problem, _ipopt_options(warm=True))
         self._bounds = ca.Function("bounds", [parameters], [opti.lbg, opti.ubg])
         self._unpack = ca.Function("unpack", [opti.x], [X, Xc, U, S])
-        self._model = planning_model()
+        self._model_at_samples = planning_model().map(N * (d + 1) + 1)
         self._lock = threading.Lock()  # one solver, shared by every session (and the API) across threads
 
     def solve(self, x0: np.ndarray, goal: np.ndarray, A: np.ndarray, b: np.ndarray,
@@ -189,7 +189,7 @@ class DockingOCP:
                             .reshape(NX, -1), X[:, N:]], axis=1).T
         forces = np.repeat(U, d + 1, axis=1).T
         forces = np.concatenate([forces, forces[-1:]]) * PARAMS.thrusters.force_max
-        x_dot = np.asarray(self._model.map(len(t))(x.T, forces.T)).T
+        x_dot = np.asarray(self._model_at_samples(x.T, forces.T)).T
         return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()),
                            return_status=stats["return_status"], success=bool(stats["success"]),
                            iterations=int(stats["iter_count"]), w=w, lam_x=lam_x, lam_g=lam_g)
