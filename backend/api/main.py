@@ -11,6 +11,7 @@ from fastapi.staticfiles import StaticFiles
 
 from backend.api import errors
 from backend.api.deps import role_of
+from backend.api.fast_state import FastState
 from backend.api.middleware import AuditLog, BodyLimit
 from backend.api.routes import audit, events, health, maps, missions, plans, sim, telemetry, vessels
 from backend.core.config import Settings
@@ -48,6 +49,7 @@ def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastA
     app.add_middleware(BodyLimit)
     app.add_middleware(AuditLog, record=lambda **row: app.state.services.db.record_command(**row),
                        role_of_token=lambda token: _role_name(token, app.state.services))
+    app.add_middleware(FastState, prefix=API_PREFIX, services=lambda: app.state.services)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
                            allow_headers=["Authorization", "Content-Type"])
