@@ -9,7 +9,7 @@ import sys
 import uvicorn
 
 from backend.api.main import create_app
-from backend.core.config import Settings
+from backend.core.config import UVICORN_OPTIONS, Settings
 
 
 def main() -> int:
@@ -24,7 +24,8 @@ def main() -> int:
           f"  API:             {base}/api/v1  (OpenAPI at {base}/openapi.json)\n"
           f"  Operator token:  {settings.operator_token}\n"
           f"  Observer token:  {settings.observer_token}\n", flush=True)
-    uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level=settings.log_level)
+    uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level=settings.log_level,
+                **UVICORN_OPTIONS)
     return 0
 
 

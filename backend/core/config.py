@@ -57,3 +57,9 @@ class Settings(BaseSettings):
             "operator_token": self.operator_token or secrets.token_urlsafe(24),
             "observer_token": self.observer_token or secrets.token_urlsafe(24),
         })
+
+
+UVICORN_OPTIONS = {"http": "httptools", "loop": "uvloop", "access_log": False}
+"""Choice: the C HTTP parser and event loop, and no access log: at 500 GET state a second the
+pure-Python ones (h11, asyncio's loop) took a third more CPU, and that CPU holds the GIL the
+embedded DP node needs (bench/api.py). Commands are logged anyway, in the audit table."""
