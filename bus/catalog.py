@@ -4,8 +4,7 @@ from __future__ import annotations
 
 from bus import keys
 from bus.messages import (ActuatorCmd, ActuatorState, Clock, ClockAck, Event, LidarScan, ManualCommand, Message,
-                          MissionState,
-                          Nav, Reference, Traffic, VesselMode, Wind)
+                          MissionState, Nav, Reference, Situations, Traffic, VesselMode, Wind)
 
 _VESSEL_LEAVES: dict[str, type[Message]] = {
     "nav": Nav,
@@ -17,6 +16,7 @@ _VESSEL_LEAVES: dict[str, type[Message]] = {
     "lidar": LidarScan,
     "mode": VesselMode,
     "manual": ManualCommand,
+    "situations": Situations,
 }
 _WORLD_KEYS: dict[str, type[Message]] = {keys.CLOCK: Clock, keys.CLOCK_ACK: ClockAck, keys.WIND: Wind,
                                          keys.TRAFFIC: Traffic}

@@ -66,6 +66,12 @@ def manual(vessel: str) -> str:
     return _vessel_key(vessel, "manual")
 
 
+def situations(vessel: str) -> str:
+    """Each target's COLREGs situation as the vessel's collision avoidance reads it: our addition to
+    CONTRACT.md's keys."""
+    return _vessel_key(vessel, "situations")
+
+
 def vessel_of(key: str) -> str:
     """The vessel id in a per-vessel key such as 'ferry/milliampere/nav'."""
     parts = key.split("/")

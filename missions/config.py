@@ -28,10 +28,10 @@ DOCKED = Tolerance(position_m=0.2, heading=math.radians(2.0), speed_m_s=0.05, ya
 """Choice: alongside the quay, tighter than issue 6's acceptance (0.3 m, 3 deg, 0.05 m/s) so a
 finished crossing meets it."""
 
-LOCKSTEP_LATENCY_S = {"transit": 5.0, "docking": 0.1}
+LOCKSTEP_LATENCY_S = {"transit": 5.0, "docking": 0.1, "colav": 0.1}
 """Choice: at time scale 'max' a planner's result is taken this much sim time after it was asked
 for (the clock waits if it is not ready), so accelerated runs are deterministic. Transit: issue 5's
-goal per harbour leg; docking: one control period."""
+goal per harbour leg; docking and collision avoidance: one control period."""
 
 TRANSIT_DEADLINE_S = 60.0
 """Choice: wall seconds the transit planner is given: about twice Paper F's 31 s (issue 5 aims at
@@ -41,6 +41,15 @@ DOCKING_DEADLINE_S = 30.0
 """Choice: wall seconds one docking replan may take before it counts as a timeout. The planner's own
 Ipopt limit is 5 s of CPU (planners/docking/config.py); the first replan also builds the solver,
 which has taken 8 s of wall time on a loaded 2-core machine."""
+
+COLAV_DEADLINE_S = 10.0
+"""Choice: wall seconds one collision-avoidance step may take before it counts as a timeout. A
+mid-level iteration is at most five homotopy steps of 1 s of Ipopt CPU each (planners/colav/config.py;
+p95 0.2 s is the goal), and the first step also builds the NLP."""
+
+COLAV_FAILURES_MAX = 3
+"""Choice: consecutive failed collision-avoidance steps (the last manoeuvre is tracked meanwhile)
+after which the transit fails and the vessel holds."""
 
 PLANNER_GRACE_S = 5.0
 """Choice: wall seconds past its deadline after which a planner that has not answered is taken

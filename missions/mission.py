@@ -4,7 +4,7 @@
         .start(now, nav) -> Refusal | None  Ready -> under way (the machine's 'start')
         .tick(now, nav) -> Setpoint | None  one 10 Hz step: watchdogs, then the active phases
         .safe_mode(now, reason), .abort(now, reason), .rearm(now)
-        .state, .active_states, .history, .plan, .error, .terminal, .describe()
+        .state, .active_states, .history, .plan, .situations, .error, .terminal, .describe()
     MissionEvent(t, level, message)         what listeners (persistence, the bus) are told
 
 The machine (missions.machine) decides which phases are active; this class wires its conditions and
@@ -92,6 +92,12 @@ class Mission:
     def plan(self):
         """The trajectory the vessel is tracking now (a transit plan or the docking plan in use), if any."""
         return getattr(self.active.get("phase"), "trajectory", None)
+
+    @property
+    def situations(self) -> tuple:
+        """Each target's COLREGs situation as the running transit's collision avoidance last read them
+        (planners.colav.TargetSituation); () when no transit classifies any."""
+        return getattr(self.active.get("phase"), "situations", ())
 
     def describe(self) -> dict:
         return describe(self.machine, self._model, self.legs)

@@ -24,6 +24,7 @@ from missions import config
 from missions.guards import AtRest
 from missions.legs import Leg, LegKind, hull_in_water
 from missions.planning import Job, Planners, PlanWorker, TransitRequest
+from planners.colav import ColavPlanner, Situation, TargetSituation, TargetTrack
 from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 
@@ -56,6 +57,7 @@ class Context:
     lockstep: bool = False
     wind_ne: np.ndarray = field(default_factory=lambda: np.zeros(2))
     obstacle_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+    traffic: tuple[TargetTrack, ...] = ()  # other vessels, brought up to now
     started: bool = False
     plans: dict[str, Trajectory] = field(default_factory=dict)  # by transit leg state
     joins: dict[str, float] = field(default_factory=dict)       # transit leg state -> trajectory time to start at
@@ -287,7 +289,14 @@ class PlanTransit(Phase):
 
 
 class Transit(Phase):
-    """Table II Transit: "use trajectory-tracking DP controller to track the planned trajectory"."""
+    """Table II Transit: "use trajectory-tracking DP controller to track the planned trajectory", and,
+    with traffic about, Paper D's hybrid collision avoidance below it (planners.colav): the transit
+    plan is its nominal trajectory, and while a target needs action the DP tracks ColavPlanner's
+    manoeuvre instead. When the encounter is over (ColavResult.clear) the phase tracks the plan
+    directly again from where the vessel is along it: the time lost is added to the plan's offset, and
+    to the phase's clock, as a pause is. The colav steps run on the planner worker (a mid-level solve
+    takes tens to hundreds of milliseconds, seconds at worst), one at a time, each result taken one
+    control period after it was asked for (LOCKSTEP_LATENCY_S); with no traffic none runs at all."""
 
     def __init__(self, leg: Leg):
         super().__init__()
@@ -304,16 +313,83 @@ class Transit(Phase):
         self.offset = ctx.joins.get(self.leg.state, float(self.trajectory.t[0])) - ctx.now
         self.timeout_s = self.trajectory.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
         self.guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
+        self.colav: ColavPlanner | None = None  # built on the worker when traffic first appears
+        self.job: Job | None = None
+        self.manoeuvre: Trajectory | None = None  # what the DP tracks while avoiding
+        self.situations: tuple[TargetSituation, ...] = ()
+        self.lag_s = 0.0      # of ColavPlanner's lag, how much the offset already carries
+        self.failures = 0
 
     def pause(self, paused_s: float) -> None:
-        super().pause(paused_s)
-        self.offset -= paused_s
+        self._delay(paused_s)
+        self.lag_s += paused_s  # the collision avoidance counts the pause as time lost too
+
+    def _delay(self, delay_s: float) -> None:
+        """The plan and the phase's clock resume delay_s later."""
+        self.entered_t += delay_s
+        self.offset -= delay_s
 
     def _update(self, ctx: Context) -> Step:
+        engaged = bool(ctx.traffic) or self.manoeuvre is not None or self.job is not None
+        step = self._avoid(ctx) if engaged else Step()
+        if step.trigger == "fail":
+            return step
+        if not engaged:
+            self.situations = ()
+        at_rest = self.guard.update(ctx.now, ctx.eta, ctx.nu)
+        if self.manoeuvre is not None:
+            return Step(_setpoint(self.manoeuvre.sample(ctx.now)), event=step.event)
         t = ctx.now + self.offset
         setpoint = _setpoint(self.trajectory.sample(t))
-        at_rest = self.guard.update(ctx.now, ctx.eta, ctx.nu)
-        return Step(setpoint, trigger="arrived" if at_rest and t >= self.trajectory.t[-1] else None)
+        return Step(setpoint, trigger="arrived" if at_rest and t >= self.trajectory.t[-1] else None, event=step.event)
+
+    def _avoid(self, ctx: Context) -> Step:
+        """Take the last colav step's result if it is in, and ask for the next from the state now."""
+        step = Step()
+        result = self.job.result(ctx.now, ctx.lockstep) if self.job is not None else None
+        if result is not None:
+            self.job = None
+            step = self._take(result)
+        if self.job is None and step.trigger is None and (ctx.traffic or self.manoeuvre is not None):
+            self._ask(ctx)
+        return step
+
+    def _ask(self, ctx: Context) -> None:
+        now, eta, nu, nominal, targets, water = ctx.now, ctx.eta, ctx.nu, self.trajectory, ctx.traffic, ctx.harbour.water
+
+        def step():
+            if self.colav is None:
+                self.colav = ColavPlanner(water=water)
+            return self.colav.step(now, eta, nu, nominal, targets)
+
+        self.job = ctx.worker.submit("colav", step, now, config.COLAV_DEADLINE_S)
+
+    def _take(self, result) -> Step:
+        """A colav step's result (a PlanResult without a trajectory if it crashed or timed out)."""
+        if result.trajectory is None:
+            self.failures += 1
+            reason = (f"{self.name}: the collision avoidance failed ({result.status.value}: "
+                      f"{result.message or 'no manoeuvre'})")
+            if self.failures >= config.COLAV_FAILURES_MAX:
+                return Step(trigger="fail", reason=reason + ".")
+            return Step(event=reason + "; keeping the last manoeuvre.")
+        self.failures, self.situations = 0, result.situations
+        if not result.clear:
+            if self.manoeuvre is None and any(s.situation is not Situation.SAFE for s in result.situations):
+                self.manoeuvre = result.trajectory
+                acting = ", ".join(f"{s.id} {s.situation.value.replace('_', ' ')}" for s in result.situations
+                                   if s.situation is not Situation.SAFE)
+                return Step(event=f"{self.name}: avoiding collision ({acting}).")
+            if self.manoeuvre is not None:
+                self.manoeuvre = result.trajectory
+            return Step()
+        if self.manoeuvre is None:
+            return Step()
+        self.manoeuvre = None
+        lost, self.lag_s = result.lag_s - self.lag_s, result.lag_s
+        self._delay(lost)
+        return Step(event=f"{self.name}: the encounter is over; back on the transit plan, "
+                          f"{abs(lost):.0f} s {'behind' if lost >= 0.0 else 'ahead of'} it.")
 
 
 class Reorient(Phase):

@@ -33,7 +33,7 @@ from planners.transit.planner import plan_transit
 from planners.transit.problem import TransitProblem
 from planners.types import PlanResult, PlanStatus
 
-Kind = Literal["transit", "docking"]
+Kind = Literal["transit", "docking", "colav"]
 KEEPALIVE_S = 1.0
 """Wall seconds between the runner's keep-alive acks while the clock waits for a planner."""
 
@@ -97,7 +97,8 @@ class PlanWorker:
 
     def submit(self, kind: Kind, fn: Callable[[], PlanResult], now: float, deadline_s: float) -> Job:
         job = Job(kind, self._pool.submit(fn), now, deadline_s)
-        self._jobs.append(job)
+        # Forget the done ones here too: in real time nothing else does, and colav submits at 10 Hz.
+        self._jobs = [j for j in self._jobs if not j.future.done()] + [job]
         return job
 
     def wait_due(self, now: float, keepalive: Callable[[], None]) -> None:

@@ -9,11 +9,13 @@
         .on_transition: [callback(mission)], .on_event: [callback(mission, MissionEvent)]   persistence hooks
         .close()
 
-Bus: subscribes to nav, actuator state, wind and the clock; at each 10 Hz tick t it steps the
+Bus: subscribes to nav, actuator state, wind, traffic and the clock; at each 10 Hz tick t it steps the
 vessel's running mission for instant t + 0.1 and publishes that Reference sample, which the DP node
 (control.node) tracks at its next tick, so the two never race. It publishes the vessel mode
 (`ferry/{vessel}/mode`: auto while a mission drives, idle after, safe in safe mode, when the node stops
-DP and takes manual commands only), mission state (`ferry/{vessel}/mission`) and events.
+DP and takes manual commands only), mission state (`ferry/{vessel}/mission`), events, and each
+target's COLREGs situation while a transit's collision avoidance classifies traffic
+(`ferry/{vessel}/situations`).
 
 Lockstep (time scale 'max'): while a mission runs the runner is a participant; before a tick it waits
 for every planner job due by then (missions.planning), re-acking its last instant as a keep-alive.
@@ -32,7 +34,7 @@ import numpy as np
 
 from bus import keys
 from bus.messages import (ActuatorState, Clock, ClockAck, Event, ManualCommand, MissionState, Nav, Reference,
-                          VesselMode, VesselModeName, Wind)
+                          Situations, TargetSituation, Traffic, VesselMode, VesselModeName, Wind)
 from bus.session import Bus
 from control.config import LOOP_PERIOD_S
 from maps.harbour import HarbourMap
@@ -42,6 +44,7 @@ from missions.metrics import Metrics
 from missions.mission import Mission, MissionEvent
 from missions.phases import Context, Refusal
 from missions.planning import Planners, PlanWorker
+from planners.colav import TargetTrack
 
 log = logging.getLogger(__name__)
 
@@ -64,6 +67,7 @@ class _Vessel:
     mode: VesselModeName = "idle"
     mode_sent_t: float = -math.inf
     heard_t: float = -math.inf  # the latest navigation message's time, valid or not
+    situations: tuple = ()      # the colav situations last published
 
 
 class MissionRunner:
@@ -79,12 +83,14 @@ class MissionRunner:
         self._heard = threading.Condition()
         self._now = 0.0
         self._wind_ne = np.zeros(2)
+        self._traffic: Traffic | None = None
         self._next_tick = 0.0
         self._acked_t: float | None = None
         for vessel in self._vessels:
             bus.subscribe(keys.nav(vessel), Nav, self._on_nav)
             bus.subscribe(keys.actuators_state(vessel), ActuatorState, self._on_actuators)
         bus.subscribe(keys.WIND, Wind, self._on_wind)
+        bus.subscribe(keys.TRAFFIC, Traffic, self._on_traffic)
         bus.subscribe(keys.CLOCK, Clock, self._on_clock)
 
     # ---- missions
@@ -235,6 +241,17 @@ class MissionRunner:
         # The mean wind, as air velocity (towards), for the transit planner's energy model.
         self._wind_ne = -wind.speed * np.array([math.cos(wind.from_angle), math.sin(wind.from_angle)])
 
+    def _on_traffic(self, _key: str, traffic: Traffic) -> None:
+        self._traffic = traffic
+
+    def _targets(self, now: float) -> tuple[TargetTrack, ...]:
+        """The other vessels as last reported, brought up to `now` at constant velocity (the report may
+        be a tick old: the simulator publishes it on another subscriber's thread here)."""
+        traffic = self._traffic
+        if traffic is None:
+            return ()
+        return tuple(TargetTrack.of(t).moved(now - traffic.t) for t in traffic.targets)
+
     def _on_clock(self, _key: str, clock: Clock) -> None:
         if clock.t + EPS_S < self._next_tick:
             return
@@ -273,12 +290,13 @@ class MissionRunner:
         v = self._vessels[vessel]
         mission = v.mission
         if mission is None or not mission.running:
+            self._publish_situations(vessel, now, ())
             self._repeat_mode(vessel, now)
             return
         metrics = self._metrics[mission.id]
         if v.nav is not None:
             metrics.update(v.nav, v.actuators)
-        mission.ctx.lockstep, mission.ctx.wind_ne = lockstep, self._wind_ne
+        mission.ctx.lockstep, mission.ctx.wind_ne, mission.ctx.traffic = lockstep, self._wind_ne, self._targets(now)
         try:
             setpoint = mission.tick(now, v.nav)
         except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold
@@ -292,12 +310,25 @@ class MissionRunner:
                 t=now, north=setpoint.eta[0], east=setpoint.eta[1], psi=setpoint.eta[2],
                 u=setpoint.nu[0], v=setpoint.nu[1], r=setpoint.nu[2],
                 u_dot=setpoint.nu_dot[0], v_dot=setpoint.nu_dot[1], r_dot=setpoint.nu_dot[2]))
+        self._publish_situations(vessel, now, mission.situations if mission.running else ())
         self._repeat_mode(vessel, now)
 
     def _publish_mode(self, vessel: str, mode: VesselModeName, reason: str) -> None:
         v = self._vessels[vessel]
         v.mode, v.mode_sent_t = mode, self._now
         self.bus.publish(keys.mode(vessel), VesselMode(t=self._now, mode=mode, reason=reason))
+
+    def _publish_situations(self, vessel: str, now: float, situations: tuple) -> None:
+        """Each classification once (the colav hands back the same tuple until it classifies again),
+        and once the empty list when there are none any more, so the console clears its labels."""
+        v = self._vessels[vessel]
+        if situations is v.situations or (not situations and not v.situations):
+            return
+        v.situations = situations
+        self.bus.publish(keys.situations(vessel), Situations(t=now, targets=tuple(
+            TargetSituation(id=s.id, situation=s.situation.value, t_cpa=s.encounter.t_cpa, d_cpa=s.encounter.d_cpa,
+                            t_crit=s.encounter.t_crit if math.isfinite(s.encounter.t_crit) else None,
+                            distance=s.distance) for s in situations)))
 
     def _repeat_mode(self, vessel: str, now: float) -> None:
         """Say the mode again now and then, so a DP node that (re)starts learns it (STATE_PUBLISH_PERIOD_S)."""

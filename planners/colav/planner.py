@@ -15,8 +15,9 @@ A transit phase, at its 10 Hz:
     result = colav.step(now, eta, nu, transit_trajectory, tuple(TargetTrack.of(t) for t in traffic.targets))
     setpoint = result.trajectory.sample(now)       # the DP controller's reference
     result.situations                              # each target's COLREGs state, for the console
-    result.lag_s                                   # add to the phase's trajectory offset when it tracks
-                                                   # the nominal directly again
+    result.lag_s                                   # how far behind the nominal the vessel is (time lost)
+    result.clear                                   # every target safe and the vessel back on the nominal:
+                                                   # track the nominal directly again, lag_s later
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ from planners.colav.midlevel import MidLevelMPC
 from planners.colav.reference import closest_time, relative_reference
 from planners.colav.short_term import ShortTermLayer, Start
 from planners.colav.situation import SituationTracker, course_over_ground
-from planners.colav.types import ColavResult, TargetSituation, TargetTrack
+from planners.colav.types import ColavResult, Situation, TargetSituation, TargetTrack
 from planners.types import PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 
@@ -56,14 +57,15 @@ class ColavPlanner:
         if self._clock_origin is None:
             self._clock_origin = (now, self._match)
         lag = (now - self._clock_origin[0]) - (self._match - self._clock_origin[1])
+        on = self._on(nominal, eta)
         if now < self._short_at + self.cfg.short.period_s and self.trajectory is not None:
-            return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag)
+            return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag, clear=self._clear(on))
         self._short_at = now
         previous = self.situations
         self.situations = self.tracker.update(eta, nu, targets)
-        if not targets and self._on(nominal, eta):
+        if not targets and on:
             self.trajectory = _shifted(nominal, now - self._match)
-            return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag)
+            return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag, clear=True)
         mid, times = None, {}
         changed = [s.situation for s in previous] != [s.situation for s in self.situations]
         if self.mid.trajectory is None or changed or now >= self._mid_at + self.cfg.mid.replan_steps * self.cfg.mid.step_s:
@@ -75,7 +77,7 @@ class ColavPlanner:
         choice = self.short.choose(now, eta, self._start(now, eta, nu), plan, targets, self.situations)
         self.trajectory = choice.trajectory
         status = PlanStatus.EXACT if choice.clearance >= self.cfg.safety_radius_m else PlanStatus.APPROXIMATE
-        return ColavResult(status, self.trajectory, self.situations, mid, lag, times)
+        return ColavResult(status, self.trajectory, self.situations, mid, lag, times, self._clear(on))
 
     def _start(self, now: float, eta: np.ndarray, nu: np.ndarray) -> Start:
         """The reference's course and speed now, or the vessel's own before there is one; the course
@@ -85,6 +87,9 @@ class ColavPlanner:
         point = self.trajectory.sample(now)
         course = eta[2] + wrap_angle(point.eta[2] - eta[2])
         return Start(float(course), float(np.hypot(point.nu[0], point.nu[1])))
+
+    def _clear(self, on_nominal: bool) -> bool:
+        return on_nominal and all(s.situation is Situation.SAFE for s in self.situations)
 
     def _on(self, nominal: Trajectory, eta: np.ndarray) -> bool:
         return float(np.hypot(*(nominal.sample(self._match).eta[:2] - eta[:2]))) <= self.cfg.rejoin_tolerance_m

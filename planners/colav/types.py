@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import enum
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -35,6 +35,11 @@ class TargetTrack:
     def of(cls, report) -> "TargetTrack":
         """From anything carrying these fields: a bus TargetState or a simulator Target."""
         return cls(report.id, report.north, report.east, report.course, report.speed, report.length)
+
+    def moved(self, dt: float) -> "TargetTrack":
+        """The same target dt seconds later, at constant velocity (a report brought up to now)."""
+        north, east = self.predict(dt)
+        return replace(self, north=float(north), east=float(east))
 
     @property
     def position(self) -> np.ndarray:
@@ -102,6 +107,9 @@ class ColavResult:
     mid: PlanResult | None = None
     lag_s: float = 0.0            # s, how far behind the nominal trajectory the vessel is (time lost)
     solve_times: dict[str, float] = field(default_factory=dict)
+    clear: bool = False
+    """Every target is safe (or none is reported) and the vessel is within the rejoin tolerance of the
+    nominal: the encounter is over, and the caller may track the nominal directly again, lag_s behind."""
 
     def __bool__(self) -> bool:
         return self.status.usable

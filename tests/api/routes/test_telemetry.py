@@ -102,3 +102,29 @@ def test_missions_and_their_plans_reach_the_stream(client, operator):
                 break
     assert seen["mission"]["id"] == created["id"] and seen["mission"]["state"] in ("Undock", "Ready")
     assert len(seen["plan"]["points"]) > 2 and seen["plan"]["status"]
+
+
+def test_situations_reach_the_stream_while_a_transit_meets_traffic(client, operator):
+    """A waypoint transit along Brattøra's reach with a vessel coming the other way: the collision
+    avoidance classifies it, the runner publishes it on ferry/{vessel}/situations, and the stream
+    forwards it as type 'situations'."""
+    services = client.app.state.services
+    services.runner.planners = fake_planners(services.harbour)
+    start = {"north": 74.5, "east": -94.0, "heading_deg": -124.3}
+    client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "pose": start}, headers=operator)
+    wait_for(lambda: abs(services.runner.nav("milliampere").north - 74.5) < 1.0, what="the vessel at its new pose")
+    boat = {"id": "ho", "pose": {"north": -60.0, "east": -292.0, "heading_deg": 55.7}, "speed": 1.5,
+            "course_deg": 55.7, "length_m": 10.0}
+    assert client.post("/api/v1/sim/traffic", json=boat, headers=operator).status_code == 201
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        created = client.post("/api/v1/missions", json={"vessel": "milliampere", "kind": "waypoints", "waypoints": [
+            {"north": -128.4, "east": -391.4, "heading_deg": -124.3}]}, headers=operator).json()
+        assert client.post(f"/api/v1/missions/{created['id']}/start", headers=operator).status_code == 200
+        for _ in range(3000):
+            message = json.loads(ws.receive_text())
+            if message["type"] == "situations" and message["targets"]:
+                break
+    assert message["type"] == "situations" and message["t"] > 0.0
+    target = message["targets"][0]
+    assert target["id"] == "ho" and target["situation"] in ("safe", "head_on")
+    assert target["distance"] > 0.0 and set(target) == {"id", "situation", "t_cpa", "d_cpa", "t_crit", "distance"}

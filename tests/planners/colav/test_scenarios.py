@@ -4,10 +4,10 @@ judged by the COLREGs evaluator. Pictures in /tmp/colav_<index in SUITE>.png."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
-
-from dataclasses import replace
 
 from planners.colav import ColavConfig, Situation
 from planners.colav.config import ShortTermConfig

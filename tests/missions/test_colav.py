@@ -1,0 +1,110 @@
+"""A waypoint mission's Transit meets a vessel head-on on Brattøra, in closed loop at time scale 'max':
+the transit runs Paper D's collision avoidance (planners.colav, the real one) below a stand-in
+transit plan (tests.utils.planners), gives way to starboard, keeps the safety distance, rejoins the
+plan and still finishes at the waypoint. The situations reach the bus on the way."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from bus import keys
+from bus.messages import AddTarget, SimRequest, Situations, Traffic
+from planners.colav.config import SAFETY_RADIUS_M
+from tests.missions.conftest import open_harness
+from tests.utils.harness import V
+from tests.utils.waiting import wait_for
+from vessel.angles import wrap_angle
+
+d = math.radians
+COURSE = d(-124.3)
+"""Along the Brattøra harbour's long reach: open water to starboard, the breakwater to port."""
+START = (74.5, -94.0, COURSE)
+WAYPOINT = (-128.4, -391.4, COURSE)
+TARGET_SPEED = 1.5
+MEET_AFTER_S = 100.0
+"""The target is put where, at constant velocity, it would meet the nominal position this long after
+the transit begins: about half-way along the reach, at the stand-in plan's cruising speed."""
+ALONG, STARBOARD = np.array([math.cos(COURSE), math.sin(COURSE)]), np.array([-math.sin(COURSE), math.cos(COURSE)])
+
+
+@pytest.fixture(scope="module")
+def head_on(brattora):
+    harness, bus = open_harness(brattora, START)
+    traffic, situations = [], []
+    bus.subscribe(keys.TRAFFIC, Traffic, lambda _k, m: traffic.append(m))
+    bus.subscribe(keys.situations(V), Situations, lambda _k, m: situations.append(m))
+    mission = harness.runner.create_waypoints(V, [WAYPOINT])
+    assert harness.runner.start(mission.id) is None
+    assert harness.run_until(lambda: mission.state == "Transit", limit_s=30.0, chunk_s=0.5)
+    transit = mission.active["phase"]
+    meet = transit.trajectory.sample(harness.sim.t + transit.offset + MEET_AFTER_S).eta[:2] + 1.0 * STARBOARD
+    start = meet + TARGET_SPEED * MEET_AFTER_S * ALONG
+    reply = harness.sim.submit(SimRequest(request=AddTarget(id="ho", north=start[0], east=start[1],
+                                                            course=wrap_angle(COURSE + math.pi),
+                                                            speed=TARGET_SPEED, length=10.0)))
+    assert reply.ok, reply.error
+    added_t = harness.sim.t
+    harness.run_until(lambda: mission.terminal, limit_s=900.0)
+    yield harness, mission, traffic, situations, added_t
+    harness.close()
+    bus.close()
+
+
+def _own_and_target(harness, traffic, since_t):
+    """Own positions and the target's at the same instants, from the navigation and traffic heard."""
+    where = {round(m.t, 1): (m.targets[0].north, m.targets[0].east) for m in traffic if m.targets}
+    pairs = [((n.north, n.east), where[round(n.t, 1)]) for n in harness.navs if n.t >= since_t and round(n.t, 1) in where]
+    own, target = (np.array(x) for x in zip(*pairs))
+    return own, target
+
+
+def test_the_transit_meets_the_target_and_still_finishes_at_the_waypoint(head_on):
+    harness, mission, _, _, _ = head_on
+    print(*(f"{e.t:.1f} {e.message}" for e in harness.events if e.source == "missions"), sep="\n")
+    assert mission.state == "Finished", mission.error
+    nav = harness.navs[-1]
+    assert math.hypot(nav.north - WAYPOINT[0], nav.east - WAYPOINT[1]) <= 1.0
+    assert abs(wrap_angle(nav.psi - WAYPOINT[2])) <= d(5.0)
+    assert harness.min_clearance_m(since_t=mission.started_t) > 0.0
+
+
+def test_it_keeps_the_safety_distance_and_passes_port_to_port(head_on):
+    harness, mission, traffic, _, added_t = head_on
+    own, target = _own_and_target(harness, traffic, added_t)
+    distance = np.hypot(*(own - target).T)
+    k = int(np.argmin(distance))
+    print(f"least distance {distance[k]:.1f} m")
+    assert distance[k] > SAFETY_RADIUS_M
+    # Rule 14: the target passes down the ownship's port side, so the ownship is to starboard of it.
+    assert float((own[k] - target[k]) @ STARBOARD) > 0.0
+
+
+def test_it_manoeuvres_to_starboard_and_rejoins_the_plan(head_on):
+    harness, mission, traffic, _, added_t = head_on
+    plan = mission.ctx.plans["transit"]
+    own, target = _own_and_target(harness, traffic, added_t)
+    # Cross-track offset from the plan's straight line (starboard positive), while the target closes.
+    offset = (own - np.array(START[:2])) @ STARBOARD
+    closing = np.hypot(*(own - target).T)
+    approach = offset[: int(np.argmin(closing)) + 1]
+    print(f"largest offset to starboard {approach.max():.1f} m, to port {-approach.min():.1f} m")
+    assert approach.max() > 5.0 and approach.min() > -1.0
+    said = harness.messages("warning")
+    assert any(m.startswith("Transit: avoiding collision (ho head on") for m in said), said
+    assert any(m.startswith("Transit: the encounter is over; back on the transit plan") for m in said), said
+    # Back on the plan's line well before the end, and the references from then on are the plan's own.
+    rejoined_t = next(e.t for e in harness.events if e.message.startswith("Transit: the encounter is over"))
+    after = np.array([(r.north, r.east) for r in harness.references if r.t >= rejoined_t])
+    assert np.max(np.abs((after - np.array(START[:2])) @ STARBOARD)) < 2.5
+    assert plan.duration_s > rejoined_t - mission.started_t
+
+
+def test_the_situations_are_published_while_the_target_is_about(head_on):
+    _, _, _, situations, _ = head_on
+    wait_for(lambda: situations, what="a situations message")
+    seen = [s.situation for m in situations for s in m.targets if s.id == "ho"]
+    assert "head_on" in seen
+    assert not situations[-1].targets  # the transit ended: the list is emptied once
