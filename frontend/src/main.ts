@@ -189,6 +189,7 @@ async function main(): Promise<void> {
     plan: (plan) => plans.showActive(plan.points),
     lidar: (scan) => lidar.show(scan.points),
     traffic: (message) => traffic.show(message.targets),
+    situations: (message) => traffic.setSituations(message.targets),
     convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),
   }, (link) => {
     status.showLink(link);

@@ -2,7 +2,8 @@
  * Messages of the telemetry WebSocket (CONTRACT.md "WebSocket"): JSON `{"type", "t", ...}`.
  * Bodies are the REST schemas where one exists (state, mission, plan, traffic targets, convex set),
  * typed from the generated schema; `lidar` carries `points: [[north, east]...]` and `traffic` its
- * `targets`, as backend/services.py sends them. Unknown types are ignored, so the backend can add
+ * `targets`, as backend/services.py sends them; `situations` is the bus message of that name
+ * (bus/messages.py `Situations`, SI units). Unknown types are ignored, so the backend can add
  * types before the console knows them.
  */
 
@@ -17,6 +18,19 @@ export type Mission = Schemas["MissionPublic"];
 export type TrafficVessel = Schemas["TargetPublic"];
 /** The docking planner's convex permissible set, as POST /plans/docking gives it: A p <= b. */
 export type ConvexSet = Schemas["ConvexSetPublic"];
+
+/** Paper D's COLREGs states of a target, as the collision avoidance names them (bus/messages.py SituationName). */
+export type SituationName = "safe" | "head_on" | "give_way" | "stand_on" | "overtaking" | "overtaken" | "emergency";
+
+/** One target as the vessel's collision avoidance reads it. */
+export interface TargetSituation {
+  id: string;
+  situation: SituationName;
+  t_cpa: number; // s, > 0 while closing
+  d_cpa: number; // m
+  t_crit: number | null; // s until the range falls to the critical distance; null if it never does
+  distance: number; // m, now
+}
 
 export interface EventMessage {
   t: number;
@@ -33,12 +47,13 @@ export interface MessageBodies {
   traffic: { t: number; targets: TrafficVessel[] };
   convex_set: ConvexSet & { t: number };
   event: EventMessage;
+  situations: { t: number; targets: TargetSituation[] };
 }
 
 export type MessageType = keyof MessageBodies;
 export type Handlers = { [K in MessageType]?: (message: MessageBodies[K]) => void };
 
-const KNOWN: ReadonlySet<string> = new Set<MessageType>(["state", "plan", "mission", "lidar", "traffic", "convex_set", "event"]);
+const KNOWN: ReadonlySet<string> = new Set<MessageType>(["state", "plan", "mission", "lidar", "traffic", "convex_set", "event", "situations"]);
 
 /** Hand a decoded message to the handler of its type; false when nothing handles it. */
 export function dispatch(message: unknown, handlers: Handlers): boolean {
