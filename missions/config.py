@@ -91,10 +91,14 @@ REORIENT_YAW_RATE = math.radians(3.0)
 """Choice: mean yaw rate of a reorientation; its minimum-jerk peak is 1.875 times this, inside
 Paper E's 5 deg/s limit."""
 
+UNDOCK_CLEARANCE_M = 12.0
+"""Choice (to_berth): the derived undock and approach poses keep at least this far from land: Paper
+F's r_c = 10 m and a margin, kept on maps with a smaller r_c so that the docking phases do not
+shorten (a 6 m sideways stand-in docking at Ravnkloa, twice as brisk, touched the quay)."""
+
 STANDOFF_MARGIN_M = 2.0
-"""Choice (to_berth): the derived undock and approach poses keep the map's transit clearance r_c
-(planners.transit.map_clearance: Paper F's 10 m unless the map sets its own) and this much more from
-land, so that they are valid transit starts and goals."""
+"""Choice (to_berth): and at least the map's transit clearance r_c (planners.transit.map_clearance)
+plus this, so that they are valid transit starts and goals with room for the search."""
 
 STANDOFF_MAX_M = 60.0
 """Choice (to_berth): look at most this far out from a berth for a pose with that clearance."""

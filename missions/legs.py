@@ -22,7 +22,7 @@ from shapely.geometry import Point
 from shapely.ops import nearest_points
 
 from maps.harbour import HarbourMap
-from missions.config import STANDOFF_MARGIN_M, STANDOFF_MAX_M
+from missions.config import STANDOFF_MARGIN_M, STANDOFF_MAX_M, UNDOCK_CLEARANCE_M
 from planners.transit import map_clearance
 from vessel.footprint import footprint_ned
 
@@ -96,9 +96,10 @@ def _numbered(kinds) -> tuple[Leg, ...]:
 
 def to_berth_poses(harbour: HarbourMap, eta: np.ndarray, berth_id: str):
     """Poses for a crossing from the berth nearest `eta` to `berth_id`: out from each quay to the first
-    pose the map's transit clearance plus STANDOFF_MARGIN_M clear of land (the transit planner's start
-    and goal), the undock pose facing the approach pose and the approach pose facing as the berth does;
-    then dock at the berth. Raises ValueError with a sentence if a berth has no such pose."""
+    pose UNDOCK_CLEARANCE_M, and the map's transit clearance plus STANDOFF_MARGIN_M, clear of land (the
+    transit planner's start and goal), the undock pose facing the approach pose and the approach pose
+    facing as the berth does; then dock at the berth. Raises ValueError with a sentence if a berth has
+    no such pose."""
     goal = harbour.berths[berth_id]
     start = min(harbour.berths.values(), key=lambda b: math.hypot(b.north - eta[0], b.east - eta[1]))
     if start.id == goal.id:
@@ -111,7 +112,7 @@ def to_berth_poses(harbour: HarbourMap, eta: np.ndarray, berth_id: str):
 
 def _standoff(harbour: HarbourMap, berth) -> tuple[float, float]:
     """The nearest point straight out from the quay (away from the nearest land) with the clearance."""
-    clearance = map_clearance(harbour) + STANDOFF_MARGIN_M
+    clearance = max(UNDOCK_CLEARANCE_M, map_clearance(harbour) + STANDOFF_MARGIN_M)
     here = Point(berth.north, berth.east)
     nearest = nearest_points(harbour.land, here)[0]
     away = np.array([here.x - nearest.x, here.y - nearest.y])

@@ -1,19 +1,18 @@
-"""Closed-loop crossings in the simulator at time scale 'max' (lockstep): Paper H's Brattøra trial
-with its Table III poses in 3 m/s wind, and `to_berth` crossings on Ravnkloa both ways, with the
-stand-in planners (tests/utils/planners.py) and, once, with Paper G's docking MPC."""
+"""Closed-loop crossings in the simulator at time scale 'max' (lockstep) with the real planners
+(missions.planning.default_planners: Paper F's transit planner, Paper G's docking MPC): Paper H's
+Brattøra trial with its Table III poses in 3 m/s wind, and `to_berth` crossings on Ravnkloa both ways."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import pytest
 
 from missions.planning import default_planners
 from missions.trials import DOCK, START, TRANSIT, UNDOCK
+from planners.transit.clearance import distance_to_obstacles
 from tests.missions.conftest import WIND_3, open_harness
 from tests.utils.harness import V
-from tests.utils.planners import FakeTransit
 from tests.utils.waiting import wait_for
 from vessel.angles import wrap_angle
 
@@ -23,7 +22,7 @@ PHASES_IN_ORDER = ["Ready", "Undock", "Transit1", "Reorient", "Transit2", "Dock"
 @pytest.fixture(scope="module")
 def paper_h(brattora):
     """One Paper H crossing, shared by the assertions below (it is the expensive part)."""
-    harness, bus = open_harness(brattora, START, wind=WIND_3)
+    harness, bus = open_harness(brattora, START, default_planners(brattora), wind=WIND_3)
     mission = harness.runner.create_crossing(V, UNDOCK, TRANSIT, DOCK)
     assert harness.runner.start(mission.id) is None
     harness.run_until(lambda: mission.terminal, limit_s=2500.0)
@@ -73,7 +72,7 @@ def test_paper_h_crossing_drives_the_vessel_only_while_it_runs(paper_h):
 
 @pytest.mark.parametrize("start_berth, goal_berth", [("ravnkloa", "fosenkaia"), ("fosenkaia", "ravnkloa")])
 def test_to_berth_crossing_on_ravnkloa(ravnkloa, harness_factory, start_berth, goal_berth):
-    harness = harness_factory(ravnkloa, ravnkloa.berths[start_berth].eta)
+    harness = harness_factory(ravnkloa, ravnkloa.berths[start_berth].eta, default_planners(ravnkloa))
     mission = harness.runner.create_to_berth(V, goal_berth)
     assert [leg.name for leg in mission.legs] == ["Undock", "Transit", "Dock"]
     assert harness.runner.start(mission.id) is None
@@ -83,30 +82,9 @@ def test_to_berth_crossing_on_ravnkloa(ravnkloa, harness_factory, start_berth, g
     assert math.hypot(nav.north - goal.north, nav.east - goal.east) <= 0.3
     assert math.degrees(abs(wrap_angle(nav.psi - goal.psi))) <= 3.0
     assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
-
-
-@pytest.fixture(scope="module")
-def with_docking_mpc(ravnkloa):
-    """A to_berth crossing on Ravnkloa with the real docking planner (planners.docking) for undock and
-    dock; the transit is the stand-in's."""
-    planners = replace(default_planners(ravnkloa), transit=FakeTransit(ravnkloa))
-    harness, bus = open_harness(ravnkloa, ravnkloa.berths["ravnkloa"].eta, planners)
-    mission = harness.runner.create_to_berth(V, "fosenkaia")
-    assert harness.runner.start(mission.id) is None
-    harness.run_until(lambda: mission.terminal, limit_s=900.0)
-    yield harness, mission
-    harness.close()
-    bus.close()
-
-
-def test_to_berth_crossing_with_paper_g_docking_mpc(ravnkloa, with_docking_mpc):
-    harness, mission = with_docking_mpc
-    assert mission.state == "Finished", mission.error
-    goal, nav = ravnkloa.berths["fosenkaia"], harness.navs[-1]
-    assert math.hypot(nav.north - goal.north, nav.east - goal.east) <= 0.3
-    assert math.degrees(abs(wrap_angle(nav.psi - goal.psi))) <= 3.0
-
-
-def test_to_berth_crossing_with_paper_g_docking_mpc_keeps_clear(with_docking_mpc):
-    harness, mission = with_docking_mpc
-    assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
+    assert harness.min_clearance_m(since_t=mission.started_t) > 0.0
+    # Paper F's plan across the river, nearly straight between the stand-offs (76.8 m apart), keeps the
+    # map's 5 m clearance (at Paper F's 10 m it finds no route).
+    transit = mission.ctx.plans["transit"]
+    assert 76.8 < transit.length_m < 90.0
+    assert min(distance_to_obstacles(ravnkloa, p) for p in transit.eta[:, :2]) >= ravnkloa.transit_clearance_m - 0.5

@@ -1,8 +1,9 @@
 """Small stand-in planners for mission tests: fast, deterministic, land-safe, with the real ones' shapes.
 
-    FakeTransit(harbour)(request) -> PlanResult     shortest path clear of land (visibility graph on the
-                                                    eroded water), sailed as minimum-jerk straights with
-                                                    turns on the spot; at rest at both ends, as Paper F
+    FakeTransit(harbour)(request) -> PlanResult     shortest path keeping the map's transit clearance
+                                                    (visibility graph on the eroded water), sailed as
+                                                    minimum-jerk straights with turns on the spot; at
+                                                    rest at both ends, as Paper F
     FakeDocking(goal).replan(now, eta, nu, points)  one minimum-jerk move from the first measured pose
     failing_transit(status), FakeDocking(goal, status=...)   planners forced to fail
     fake_planners(harbour, ...) -> missions.planning.Planners
@@ -20,6 +21,7 @@ from shapely.geometry import LineString
 from control.reference import PoseSequence
 from maps.harbour import HarbourMap
 from missions.planning import Planners, TransitRequest
+from planners.transit import map_clearance
 from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix
@@ -27,7 +29,6 @@ from vessel.kinetics import damping, mass_matrix
 SPEED_M_S = 1.0          # mean speed of a straight (peak 1.875 m/s, minimum jerk)
 YAW_RATE = math.radians(2.5)   # mean yaw rate of a turn (peak 4.7 deg/s, inside Paper E's 5 deg/s)
 DOCKING_SPEED_M_S = 0.3
-CLEARANCE_M = 8.0
 SAMPLE_S = 0.5
 
 
@@ -74,7 +75,7 @@ class FakeTransit:
 
     def __call__(self, request: TransitRequest) -> PlanResult:
         self.requests.append(request)
-        path = shortest_path(self.harbour, request.start[:2], request.goal[:2], CLEARANCE_M)
+        path = shortest_path(self.harbour, request.start[:2], request.goal[:2], map_clearance(self.harbour))
         if path is None:
             return PlanResult(PlanStatus.INFEASIBLE, None, message="No path clear of land.")
         poses, durations = [tuple(request.start)], []
