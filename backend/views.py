@@ -26,8 +26,10 @@ def target_public(target: TargetState) -> TargetPublic:
                         speed=target.speed, course_deg=course_deg, length_m=target.length, beam_m=target.beam)
 
 
-def trajectory_public(trajectory: Trajectory, status: str, solve_time_s: float | None = None) -> TrajectoryPublic:
-    points = [TrajectoryPointPublic(t=t, north=eta[0], east=eta[1], heading_deg=heading_deg_from(eta[2]),
+def trajectory_public(trajectory: Trajectory, status: str, solve_time_s: float | None = None,
+                      offset_s: float = 0.0) -> TrajectoryPublic:
+    """The trajectory with its times less offset_s (a mission's plan: on the bus clock, as `t` of state)."""
+    points = [TrajectoryPointPublic(t=t - offset_s, north=eta[0], east=eta[1], heading_deg=heading_deg_from(eta[2]),
                                     u=nu[0], v=nu[1], r_deg_s=math.degrees(nu[2]))
               for t, eta, nu in zip(trajectory.t, trajectory.eta, trajectory.nu)]
     return TrajectoryPublic(points=points, duration_s=trajectory.duration_s, energy_wh=trajectory.energy_wh,
@@ -44,7 +46,7 @@ def mission_public(mission: Mission, runner: MissionRunner) -> MissionPublic:
         id=mission.id, vessel=mission.vessel, kind=mission.kind, state=mission.state,
         active_states=mission.active_states,
         history=[HistoryEntryPublic(state=e.state, entered_t=e.entered_t, left_t=e.left_t) for e in mission.history],
-        plan=None if plan is None else trajectory_public(plan, "exact"),
+        plan=None if plan is None else trajectory_public(plan, "exact", offset_s=mission.plan_offset_s),
         metrics=MissionMetrics(elapsed_s=metrics.elapsed_s, distance_m=metrics.distance_m, energy_wh=metrics.energy_wh,
                                min_clearance_m=None if math.isinf(metrics.min_clearance_m) else metrics.min_clearance_m),
         error=mission.error)

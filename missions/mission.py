@@ -94,6 +94,12 @@ class Mission:
         return getattr(self.active.get("phase"), "trajectory", None)
 
     @property
+    def plan_offset_s(self) -> float:
+        """The plan's time less bus time: a transit plan keeps its planner's clock (from 0, and a
+        pause shifts it), a docking plan is stamped on the bus clock (0)."""
+        return getattr(self.active.get("phase"), "offset", 0.0)
+
+    @property
     def situations(self) -> tuple:
         """Each target's COLREGs situation as the running transit's collision avoidance last read them
         (planners.colav.TargetSituation); () when no transit classifies any."""

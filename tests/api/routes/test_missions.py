@@ -94,6 +94,25 @@ def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
     assert abs(pose["north"] + 120.0) < 1.0 and abs(pose["east"] + 400.0) < 1.0
 
 
+def test_a_running_mission_gives_its_plan_on_the_bus_clock(api, operator, observer):
+    """The plan's times are bus times, as the state's `t`, so a console can tell the time left."""
+    api.post("/api/v1/sim/reset", json={"vessel": V, "pose": {"north": -155.0, "east": -430.0, "heading_deg": 0.0}},
+             headers=operator)
+    wait_for(lambda: abs(api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["pose"]["north"] + 155.0)
+             < 0.5, what="the vessel in open water")
+    waypoints = [{"north": -120.0, "east": -430.0, "heading_deg": 0.0}]
+    mission_id = create(api, operator, kind="waypoints", waypoints=waypoints).json()["id"]
+    assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
+    mission = wait_for(lambda: (m := api.get(f"/api/v1/missions/{mission_id}", headers=observer).json())["state"]
+                       == "Transit" and m, timeout_s=30, what="the mission in transit")
+    now = api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["t"]
+    entered = next(e["entered_t"] for e in mission["history"] if e["state"] == "Transit")
+    points = mission["plan"]["points"]
+    assert entered > 1.0 and points[0]["t"] == pytest.approx(entered, abs=0.01)  # the plan begins as the leg does
+    assert points[-1]["t"] - points[0]["t"] == pytest.approx(mission["plan"]["duration_s"], abs=0.01)
+    assert points[-1]["t"] > now
+
+
 def test_start_crossing_not_found(api, operator):
     response = api.post("/api/v1/missions/nope/start", headers=operator)
     assert response.status_code == 404
