@@ -6,8 +6,10 @@ import math
 import re
 
 from playwright.sync_api import Page, expect
+from shapely.geometry import LineString, Point, shape
+from shapely.ops import unary_union
 
-from tests.e2e.conftest import OPERATOR, VESSEL, Backend, screenshot
+from tests.e2e.conftest import OPERATOR, TIME_SCALE, VESSEL, Backend, screenshot
 from tests.utils.waiting import wait_for
 
 
@@ -43,6 +45,29 @@ def ahead(pose: dict, distances: list[float]) -> list[tuple[float, float]]:
 def moved_m(backend: Backend, start: dict) -> float:
     now = backend.state()["pose"]
     return math.hypot(now["north"] - start["north"], now["east"] - start["east"])
+
+
+def open_water_route(harbour: dict, leg_m: float, clearance_m: float) -> list[tuple[float, float]]:
+    """A start and two waypoints, legs of leg_m with a 30° turn between them, the whole route at
+    least clearance_m from land and the map's edge: the one nearest the first berth (NED, m)."""
+    def union(kind):  # NED GeoJSON coordinates are [north, east]: x is north here
+        return unary_union([shape(f["geometry"]) for f in harbour["features"] if f["properties"]["kind"] == kind])
+
+    water = union("boundary").buffer(-clearance_m).difference(union("land").buffer(clearance_m))
+    berth = next(Point(f["geometry"]["coordinates"]) for f in harbour["features"] if f["properties"]["kind"] == "berth")
+    north0, east0, north1, east1 = water.bounds
+    routes = []
+    for north in range(int(north0), int(north1), 10):
+        for east in range(int(east0), int(east1), 10):
+            for heading_deg in range(0, 360, 15):
+                route = [(float(north), float(east))]
+                for turn_deg in (0, 30):
+                    psi = math.radians(heading_deg + turn_deg)
+                    route.append((route[-1][0] + leg_m * math.cos(psi), route[-1][1] + leg_m * math.sin(psi)))
+                if water.contains(LineString(route)):
+                    routes.append(route)
+    assert routes, f"the harbour has no open water for two {leg_m:g} m legs {clearance_m:g} m from land"
+    return min(routes, key=lambda route: berth.distance(Point(route[0])))
 
 
 def test_console_loads_draws_the_harbour_and_the_moving_vessel(console: Page, backend: Backend):
@@ -110,6 +135,46 @@ def test_waypoints_drag_to_move_and_right_click_to_delete(console: Page, backend
     expect(console.locator("ol.waypoints li")).to_have_count(1)
     console.get_by_role("button", name="Delete WP1").click()
     expect(console.locator("ol.waypoints li")).to_have_count(0)
+
+
+def test_waypoints_added_by_clicks_start_a_waypoint_mission_and_the_vessel_moves(console: Page, backend: Backend):
+    start, *waypoints = open_water_route(backend.harbour(), leg_m=45.0, clearance_m=25.0)
+    heading_deg = math.degrees(math.atan2(waypoints[0][1] - start[1], waypoints[0][0] - start[0]))
+    backend.reset({"north": start[0], "east": start[1], "heading_deg": heading_deg})
+    wait_for(lambda: moved_m(backend, {"north": start[0], "east": start[1]}) < 0.5, timeout_s=10,
+             what="the vessel at the route's start")
+    look_at(console, *waypoints[0], zoom=18)  # the whole route in view
+    for waypoint in waypoints:
+        console.mouse.click(*screen_point(console, *waypoint))
+    expect(console.locator("ol.waypoints li")).to_have_count(len(waypoints))
+    expect(console.locator("ol.waypoints li .wp-leg").nth(0)).to_contain_text(" · 45.")
+
+    backend.api.put("/sim/time-scale", json={"scale": 10.0}).raise_for_status()  # ten times real time: a short test
+    try:
+        with console.expect_request(lambda r: r.method == "POST" and r.url.endswith("/api/v1/missions")) as asked:
+            console.get_by_role("button", name="Start waypoints").click()
+        sent = asked.value.post_data_json
+        assert sent["kind"] == "waypoints" and len(sent["waypoints"]) == len(waypoints)
+        for pose, (north, east) in zip(sent["waypoints"], waypoints):  # where the clicks were, to a pixel or so
+            assert math.dist((pose["north"], pose["east"]), (north, east)) < 1.0
+        mission_id = asked.value.response().json()["id"]
+
+        def mission():
+            return backend.api.get(f"/missions/{mission_id}").raise_for_status().json()
+
+        assert mission()["kind"] == "waypoints"
+        expect(console.locator("#mode")).to_have_text("AUTO")
+        # The first leg sailed: the mission moves on to the second, the vessel some 45 m from its start.
+        underway = wait_for(lambda: (m := mission())["state"] in ("Transit2", "Finished", "Failed") and m,
+                            timeout_s=120, what="the mission to reach its first waypoint")
+        assert underway["state"] != "Failed", underway["error"]
+        assert "Transit1" in [entry["state"] for entry in underway["history"]]
+        assert moved_m(backend, {"north": start[0], "east": start[1]}) > 30.0
+        assert underway["metrics"]["distance_m"] > 30.0
+        console.wait_for_timeout(500)  # the console catches up with the state messages
+        screenshot(console, "2-waypoint-mission")
+    finally:
+        backend.api.put("/sim/time-scale", json={"scale": float(TIME_SCALE)}).raise_for_status()
 
 
 def test_transit_preview_shows_energy_and_duration_and_draws_the_plan(console: Page, backend: Backend):
