@@ -1,0 +1,39 @@
+"""The console labels a traffic vessel with the COLREGs situation the ferry's collision avoidance
+gives it, while a transit (Paper F's planner, in the backend) meets it on Brattøra's reach."""
+
+from __future__ import annotations
+
+import math
+
+from playwright.sync_api import Page
+
+from tests.e2e.conftest import Backend, screenshot
+from tests.utils.waiting import wait_for
+
+COURSE_DEG = -124.3
+"""Along Brattøra's long reach, open water to starboard."""
+START = {"north": -15.7, "east": -226.2, "heading_deg": COURSE_DEG}
+WAYPOINT = {"north": -151.0, "east": -424.5, "heading_deg": COURSE_DEG}
+AHEAD_M = 120.0
+
+
+def test_a_traffic_vessel_is_labelled_with_its_situation(console: Page, backend: Backend):
+    backend.reset(START)
+    mission = backend.api.post("/missions", json={"vessel": "milliampere", "kind": "waypoints",
+                                                  "waypoints": [WAYPOINT]}).raise_for_status().json()
+    backend.api.post(f"/missions/{mission['id']}/start").raise_for_status()
+    state = wait_for(lambda: backend.api.get(f"/missions/{mission['id']}").json()["state"] in ("Transit", "Failed")
+                     and backend.api.get(f"/missions/{mission['id']}").json(), timeout_s=240.0, what="the transit")
+    assert state["state"] == "Transit", state["error"]
+    pose, course = backend.state()["pose"], math.radians(COURSE_DEG)
+    head_on = {"id": "ho", "pose": {"north": pose["north"] + AHEAD_M * math.cos(course),
+                                    "east": pose["east"] + AHEAD_M * math.sin(course), "heading_deg": COURSE_DEG + 180.0},
+               "speed": 1.0, "course_deg": COURSE_DEG + 180.0, "length_m": 10.0}
+    backend.api.post("/sim/traffic", json=head_on).raise_for_status()
+    try:
+        label = console.wait_for_selector(".leaflet-tooltip.situation-give-way", timeout=60_000)
+        screenshot(console, "situations")
+        assert label.inner_text().startswith("ho: head-on: give way · CPA "), label.inner_text()
+    finally:
+        backend.api.delete("/sim/traffic/ho")
+        backend.reset()
