@@ -1,5 +1,7 @@
 """WebSocket telemetry (CONTRACT.md): `/api/v1/ws/telemetry?vessel={id}&token={token}` streams JSON
-messages `{"type", "t", ...}`: `state` at the navigation rate (10 Hz) and `event` as they happen.
+messages `{"type", "t", ...}`: `state` at the navigation rate (10 Hz), `event` as they happen, and
+`plan`, `mission`, `lidar`, `traffic`, `convex_set` and `situations` (each target's COLREGs situation
+while a transit's collision avoidance classifies traffic: `bus.messages.Situations`).
 A browser cannot set headers on a WebSocket, so the token travels in the query."""
 
 from __future__ import annotations
