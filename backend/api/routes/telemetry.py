@@ -1,7 +1,8 @@
 """WebSocket telemetry (CONTRACT.md): `/api/v1/ws/telemetry?vessel={id}&token={token}` streams JSON
 messages `{"type", "t", ...}`: `state` at the navigation rate (10 Hz), `event` as they happen, and
-`plan`, `mission`, `lidar`, `traffic`, `convex_set` and `situations` (each target's COLREGs situation
-while a transit's collision avoidance classifies traffic: `bus.messages.Situations`).
+`plan`, `mission`, `lidar`, `traffic` and `situations` (each target's COLREGs situation while a
+transit's collision avoidance classifies traffic: `bus.messages.Situations`). CONTRACT.md's
+`convex_set` is not sent yet.
 A browser cannot set headers on a WebSocket, so the token travels in the query."""
 
 from __future__ import annotations
