@@ -22,6 +22,7 @@ import { VesselLayer } from "./map/vessel";
 import { MapView } from "./map/view";
 import { WaypointLayer } from "./map/waypoints";
 import type { Mission } from "./messages";
+import { hasEnded, legsSailed } from "./missionStates";
 import { EventList } from "./panels/events";
 import { MissionPanel } from "./panels/mission";
 import { PlanPanel } from "./panels/plan";
@@ -122,12 +123,15 @@ async function main(): Promise<void> {
   const plot = new VelocityPlot($(".velocity-plot"));
   const thrusters = new ThrusterPanel($(".thrusters"));
   const wind = new WindPanel($(".wind"));
+  let routeMission: string | null = null; // the waypoint mission sailing the drawn route
   const started = (id: string) => {
     missionId = id;
     notice.info(`Mission ${id} started.`);
   };
   const planPanel = new PlanPanel($("#plan-panel"), route, berths, () => latest?.pose ?? null, {
-    startWaypoints: async (poses) => started(await commands.startMission({ kind: "waypoints", waypoints: poses.map(toPose) })),
+    startWaypoints: async (poses) => {
+      started(routeMission = await commands.startMission({ kind: "waypoints", waypoints: poses.map(toPose) }));
+    },
     startCrossing: async (berth) => started(await commands.startMission({ kind: "crossing", to_berth: berth.id })),
     previewTransit: async (goal) => {
       if (!latest) throw new Error("No vessel position yet: wait for telemetry.");
@@ -150,6 +154,12 @@ async function main(): Promise<void> {
   const showMission = (mission: Mission) => {
     missionPanel.show(mission, latest?.t ?? null);
     plans.showActive(mission.plan?.points ?? []);
+    // While it sails the route, the route shows the waypoints reached; once it ends, a plan again.
+    if (mission.id === routeMission) {
+      const ended = hasEnded(mission);
+      if (ended) routeMission = null;
+      route.setReached(ended ? 0 : legsSailed(mission));
+    }
   };
   // State comes at 10 Hz and may come in bursts after a stall: it is drawn once per animation
   // frame, the newest only, so the page never works for a picture nobody will see.

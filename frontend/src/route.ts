@@ -4,10 +4,23 @@ import type { Ned } from "./geometry";
 
 export class Route {
   private points: Ned[] = [];
+  private sailed = 0;
   private readonly listeners: (() => void)[] = [];
 
   get waypoints(): readonly Ned[] {
     return this.points;
+  }
+
+  /** The index of the waypoint the vessel goes to next (the route's length when all are reached). */
+  get next(): number {
+    return Math.min(this.sailed, this.points.length);
+  }
+
+  /** How many waypoints, from the first, a mission sailing this route has reached (0: none sails it). */
+  setReached(count: number): void {
+    if (count === this.sailed) return;
+    this.sailed = count;
+    this.changed();
   }
 
   onChange(listener: () => void): void {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { familyOf, stateDiagram } from "../src/missionStates";
+import { familyOf, hasEnded, legsSailed, stateDiagram } from "../src/missionStates";
 import { remainingS } from "../src/panels/mission";
 
 const history = (...states: string[]) => states.map((state, i) => ({ state, entered_t: i, left_t: i + 1 }));
@@ -59,5 +59,26 @@ describe("remainingS", () => {
     expect(remainingS({ plan: plan(100, 130, 160) }, 120)).toBe(40);
     expect(remainingS({ plan: plan(100, 160) }, 200)).toBe(0);
     expect(remainingS({ plan: null }, 120)).toBeNull();
+  });
+});
+
+describe("legsSailed", () => {
+  it("counts the legs left, not the one sailed now, nor planning states", () => {
+    const now = { state: "Transit3", entered_t: 9, left_t: null };
+    const mission = { state: "Transit3", history: [...history("Ready", "PlanTransit1", "Transit1", "PlanTransit2", "Transit2"), now] };
+    expect(legsSailed(mission)).toBe(2);
+    expect(legsSailed({ state: "Transit1", history: history("Ready", "PlanTransit1") })).toBe(0);
+  });
+
+  it("counts a leg left for NavLost and resumed once, and a turn on the spot as a leg", () => {
+    const mission = { state: "Transit2", history: history("Ready", "Transit1", "NavLost", "Transit1", "Reorient1", "Transit2") };
+    expect(legsSailed(mission)).toBe(2);
+  });
+});
+
+describe("hasEnded", () => {
+  it("is true in the states a mission ends in", () => {
+    expect(["Finished", "Failed", "SafeMode"].map((state) => hasEnded({ state }))).toEqual([true, true, true]);
+    expect(["Ready", "Transit2", "NavLost"].map((state) => hasEnded({ state }))).toEqual([false, false, false]);
   });
 });

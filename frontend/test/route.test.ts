@@ -25,3 +25,20 @@ describe("Route", () => {
     expect(before).toHaveLength(1);
   });
 });
+
+describe("Route.next", () => {
+  it("is the first waypoint not reached, never past the end, and telling watchers when it moves", () => {
+    const route = new Route();
+    let changes = 0;
+    route.add({ north: 1, east: 1 });
+    route.add({ north: 2, east: 2 });
+    route.onChange(() => changes++);
+    expect(route.next).toBe(0);
+    route.setReached(1);
+    route.setReached(1);
+    expect(route.next).toBe(1);
+    route.setReached(5);
+    expect(route.next).toBe(2);
+    expect(changes).toBe(2);
+  });
+});

@@ -165,13 +165,19 @@ def test_waypoints_added_by_clicks_start_a_waypoint_mission_and_the_vessel_moves
         assert mission()["kind"] == "waypoints"
         expect(console.locator("#mode")).to_have_text("AUTO")
         # The first leg sailed: the mission moves on to the second, the vessel some 45 m from its start.
-        underway = wait_for(lambda: (m := mission())["state"] in ("Transit2", "Finished", "Failed") and m,
+        underway = wait_for(lambda: (m := mission())["state"] in ("Transit2", "Failed") and m,
                             timeout_s=120, what="the mission to reach its first waypoint")
         assert underway["state"] != "Failed", underway["error"]
         assert "Transit1" in [entry["state"] for entry in underway["history"]]
         assert moved_m(backend, {"north": start[0], "east": start[1]}) > 30.0
         assert underway["metrics"]["distance_m"] > 30.0
-        console.wait_for_timeout(500)  # the console catches up with the state messages
+        # The console shows the first waypoint reached, and the second leg's time left.
+        expect(console.locator("ol.waypoints li").nth(0)).to_contain_text("reached")
+        expect(console.locator("ol.waypoints li").nth(1)).not_to_contain_text("reached")
+        eta = console.locator("[data-stat=eta]")
+        expect(eta).to_have_text(re.compile(r"\d+:\d\d"))
+        minutes, seconds = map(int, eta.inner_text().split(":"))
+        assert 60 * minutes + seconds > 5, "the second leg has some 45 m to go"
         screenshot(console, "2-waypoint-mission")
     finally:
         backend.api.put("/sim/time-scale", json={"scale": float(TIME_SCALE)}).raise_for_status()

@@ -15,28 +15,28 @@ const LABEL_PX = 110;
 export class WaypointLayer {
   private markers: L.Marker[] = [];
   private readonly line: L.Polyline;
-  private readonly firstLeg: L.Polyline;
+  private readonly vesselLeg: L.Polyline;
   private readonly labels: L.LayerGroup;
   private vessel: Ned | null = null;
 
   constructor(private readonly view: MapView, private readonly route: Route) {
     this.line = L.polyline([], { color: "#023e8a", weight: 2, dashArray: "8 4", interactive: false }).addTo(view.map);
-    this.firstLeg = L.polyline([], { color: "#023e8a", weight: 1.5, dashArray: "2 5", interactive: false }).addTo(view.map);
+    this.vesselLeg = L.polyline([], { color: "#023e8a", weight: 1.5, dashArray: "2 5", interactive: false }).addTo(view.map);
     this.labels = L.layerGroup().addTo(view.map);
     view.map.on("click", (event: L.LeafletMouseEvent) => route.add(view.toNed(event.latlng)));
     route.onChange(() => this.render());
     view.map.on("zoomend", () => this.render());
   }
 
-  /** The leg into the first waypoint starts where the vessel is. */
+  /** The leg into the next waypoint starts where the vessel is. */
   setVessel(position: Ned): void {
     this.vessel = position;
-    this.drawFirstLeg();
+    this.drawVesselLeg();
   }
 
-  private drawFirstLeg(): void {
-    const first = this.route.waypoints[0];
-    this.firstLeg.setLatLngs(first && this.vessel ? [this.view.toLatLng(this.vessel), this.view.toLatLng(first)] : []);
+  private drawVesselLeg(): void {
+    const next = this.route.waypoints[this.route.next];
+    this.vesselLeg.setLatLngs(next && this.vessel ? [this.view.toLatLng(this.vessel), this.view.toLatLng(next)] : []);
   }
 
   private render(): void {
@@ -46,9 +46,12 @@ export class WaypointLayer {
       this.markers.forEach((m) => m.remove());
       this.markers = points.map((_, i) => this.marker(i));
     }
-    points.forEach((p, i) => this.markers[i].setLatLng(this.view.toLatLng(p)));
+    points.forEach((p, i) => {
+      this.markers[i].setLatLng(this.view.toLatLng(p));
+      this.markers[i].getElement()?.classList.toggle("reached", i < this.route.next);
+    });
     this.line.setLatLngs(points.map((p) => this.view.toLatLng(p)));
-    this.drawFirstLeg();
+    this.drawVesselLeg();
     this.labels.clearLayers();
     const metresPerPixel = this.view.metresPerPixel();
     // A label longer than its leg on screen would cover the waypoints; the plan panel lists it anyway.

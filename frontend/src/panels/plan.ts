@@ -85,15 +85,19 @@ export class PlanPanel {
         `<button type="button" class="icon" data-delete="${i}" title="Delete WP${i + 1}" aria-label="Delete WP${i + 1}">×</button></li>`,
       ).join("");
     }
-    // Each waypoint's row shows the leg into it; the first leg starts at the vessel, when known.
+    // Each waypoint's row shows the leg into it; the leg into the next waypoint starts at the
+    // vessel, when known (the first, unless a mission sailing the route has reached some).
     const into = [null, ...legs(points)];
-    if (start && points.length) into[0] = legs([start, points[0]])[0];
+    const next = this.route.next;
+    if (start && next < points.length) into[next] = legs([start, points[next]])[0];
     [...this.list.children].forEach((row, i) => {
       const leg = into[i];
-      row.querySelector(".wp-leg")!.textContent = leg ? `${formatBearing(leg.bearing)} · ${formatDistance(leg.length)}` : "";
+      row.classList.toggle("reached", i < next);
+      row.querySelector(".wp-leg")!.textContent = i < next ? "reached"
+        : leg ? `${formatBearing(leg.bearing)} · ${formatDistance(leg.length)}` : "";
       row.querySelector(".wp-pos")!.textContent = `N ${points[i].north.toFixed(1)} E ${points[i].east.toFixed(1)}`;
     });
-    const total = into.reduce((sum, leg) => sum + (leg?.length ?? 0), 0);
+    const total = into.slice(next).reduce((sum, leg) => sum + (leg?.length ?? 0), 0);
     this.list.dataset.total = points.length ? `total ${formatDistance(total)}` : "Click the map to add waypoints.";
     this.buttons.waypoints.disabled = this.missionActive || points.length === 0 || !start;
     this.buttons.clear.disabled = points.length === 0;
