@@ -372,7 +372,8 @@ class Transit(Phase):
                       f"{result.message or 'no manoeuvre'})")
             if self.failures >= config.COLAV_FAILURES_MAX:
                 return Step(trigger="fail", reason=reason + ".")
-            return Step(event=reason + "; keeping the last manoeuvre.")
+            return Step(event=reason + ("; keeping the last manoeuvre." if self.manoeuvre is not None
+                                        else "; keeping to the plan."))
         self.failures, self.situations = 0, result.situations
         if not result.clear:
             if self.manoeuvre is None and any(s.situation is not Situation.SAFE for s in result.situations):

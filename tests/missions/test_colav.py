@@ -108,3 +108,30 @@ def test_the_situations_are_published_while_the_target_is_about(head_on):
     seen = [s.situation for m in situations for s in m.targets if s.id == "ho"]
     assert "head_on" in seen
     assert not situations[-1].targets  # the transit ended: the list is emptied once
+
+
+class _Crashing:
+    """A collision avoidance whose every step raises (a bug, say)."""
+
+    def __init__(self, **_):
+        pass
+
+    def step(self, *_):
+        raise RuntimeError("forced by the test")
+
+
+def test_a_collision_avoidance_that_keeps_failing_fails_the_transit_and_the_vessel_holds(brattora, harness_factory,
+                                                                                         monkeypatch):
+    monkeypatch.setattr("missions.phases.ColavPlanner", _Crashing)
+    harness = harness_factory(brattora, START)
+    mission = harness.runner.create_waypoints(V, [WAYPOINT])
+    assert harness.runner.start(mission.id) is None
+    assert harness.run_until(lambda: mission.state == "Transit", limit_s=30.0, chunk_s=0.5)
+    far = START[0] + 200.0 * ALONG[0], START[1] + 200.0 * ALONG[1]
+    assert harness.sim.submit(SimRequest(request=AddTarget(id="ho", north=far[0], east=far[1], course=0.0, speed=0.0,
+                                                           length=10.0))).ok
+    harness.run_until(lambda: mission.terminal, limit_s=30.0, chunk_s=0.5)
+    reason = "Transit: the collision avoidance failed (crash: The planner raised RuntimeError: forced by the test.)"
+    assert harness.said("warning", reason + "; keeping to the plan.")  # nothing needed avoiding yet
+    assert mission.state == "Failed" and mission.error == reason + "."
+    assert harness.runner.mode(V) == "idle"
