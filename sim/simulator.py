@@ -211,9 +211,11 @@ class Simulator:
             self.bus.publish(keys.actuators_state(vid), ActuatorState(t=self.t, thrusters=tuple(
                 ThrusterState(force=f, azimuth=a, rpm=n)
                 for f, a, n in zip(state.thrust, state.azimuth, state.rpm))))
+        # The clock before the scans: the DP node ticks on it, and ray casting a scan takes ~10 ms
+        # of this thread's time; nothing that acts on a tick reads the lidar.
+        self.bus.publish(keys.CLOCK, self.clock())
         if self.lidar is not None:
             self._publish_scans()
-        self.bus.publish(keys.CLOCK, self.clock())
         if self.traffic or self._traffic_heard:
             self.bus.publish(keys.TRAFFIC, self.traffic_message())
             self._traffic_heard = bool(self.traffic)
