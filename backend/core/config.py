@@ -59,7 +59,9 @@ class Settings(BaseSettings):
         })
 
 
-UVICORN_OPTIONS = {"http": "httptools", "loop": "uvloop", "access_log": False}
+UVICORN_OPTIONS = {"http": "httptools", "loop": "uvloop", "access_log": False, "ws_per_message_deflate": False}
 """Choice: the C HTTP parser and event loop, and no access log: at 500 GET state a second the
 pure-Python ones (h11, asyncio's loop) took a third more CPU, and that CPU holds the GIL the
-embedded DP node needs (bench/api.py). Commands are logged anyway, in the audit table."""
+embedded DP node needs (bench/api.py). Commands are logged anyway, in the audit table. WebSocket
+messages uncompressed: deflate runs once per message per client, and with 50 clients it was four
+fifths of the fan-out's CPU (11% of a core, 2% without); a client takes ~50 kB/s more instead."""
