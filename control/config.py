@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 
 @dataclass(frozen=True)
 class DPGains:
@@ -28,6 +30,43 @@ class DPGains:
 PAPER_E_GAINS = DPGains(kp=(100.0, 100.0, 200.0), ki=(10.0, 10.0, 20.0), kd=(1000.0, 1000.0, 1500.0),
                         integral_limit=(150.0, 150.0, 200.0))
 """Paper E §3.4: K_p, K_i, K_d and the anti-windup limits ±(150 N, 150 N, 200 N m)."""
+
+CRUISE_GAINS = DPGains(kp=(100.0, 100.0, 1000.0), ki=PAPER_E_GAINS.ki, kd=(1000.0, 1000.0, 5000.0),
+                       integral_limit=PAPER_E_GAINS.integral_limit)
+"""Choice: Paper E's gains with a stiffer heading loop for transit speed (K_p 200 -> 1000 N m/rad,
+K_d 1500 -> 5000 N m s/rad). With Paper E's own, the heading limit-cycles by ±50-60° with a period of
+about a minute at a transit's 1.3 m/s, the Munk moment (m22 - m11) u v outgrowing K_p ψ~, and the
+position error reaches 3.4 m (Paper H's Brattøra crossing with Paper F's plans, measured); Paper E
+§4 itself finds them "poorly tuned for heading and yaw rate at speed"."""
+
+
+@dataclass(frozen=True)
+class GainSchedule:
+    """DP gains scheduled on the reference's speed |(u_d, v_d)|: `slow` up to speeds[0], `fast` from
+    speeds[1], K_p and K_d linear in between. K_i and the anti-windup limits are one for both, so the
+    integral means the same at every speed."""
+
+    slow: DPGains
+    fast: DPGains
+    speeds: tuple[float, float]   # m/s
+
+    def __post_init__(self):
+        if self.slow.ki != self.fast.ki or self.slow.integral_limit != self.fast.integral_limit:
+            raise ValueError("GainSchedule needs the same ki and integral_limit at both ends; schedule kp and kd only.")
+
+    def at(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
+        """K_p and K_d at this reference speed (m/s)."""
+        w = float(np.interp(speed, self.speeds, (0.0, 1.0)))
+        return tuple((1.0 - w) * np.asarray(getattr(self.slow, k)) + w * np.asarray(getattr(self.fast, k))
+                     for k in ("kp", "kd"))
+
+
+DP_GAINS = GainSchedule(slow=PAPER_E_GAINS, fast=CRUISE_GAINS, speeds=(0.5, 1.0))
+"""Choice: Paper E's gains at rest and at berthing speeds, where Paper E tuned them; CRUISE_GAINS from
+1 m/s: a transit's speeds (Paper F's plans cruise at 1.3 m/s) and the docking MPC's bound (|u|, |v|
+<= 1 m/s, Paper E §3.3), which the long Brattøra undock and dock legs reach; linear in between.
+Scheduled on the reference's speed rather than the measured one, so the gains follow the plan and
+not the noise."""
 
 LOOP_PERIOD_S = 0.1
 """Paper E §4: the DP controller runs, and is fed its reference, at 10 Hz."""

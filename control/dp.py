@@ -5,6 +5,9 @@
     tau_fb = -R(psi)^T (K_p eta~ + K_i int eta~ dt + K_d d/dt eta~),
              eta~ = eta - eta_d, heading error wrapped to (-pi, pi]           eq. (11)
 
+K_p and K_d are scheduled on the reference speed (control.config.DP_GAINS): Paper E's at docking
+speeds, a stiffer heading loop at transit speed, where Paper E's gains limit-cycle.
+
 The derivative acts on the body-frame velocity error, from the measured velocity instead of a
 differentiated pose: R(psi)^T d/dt eta~ = nu - R(psi)^T R(psi_d) nu_d. With equal surge and sway
 gains R(psi) commutes with K_p and K_d, so K_d (nu - R^T R_d nu_d) is eq. (11)'s derivative term
@@ -22,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from control.config import LOOP_PERIOD_S, PAPER_E_GAINS, DPGains
+from control.config import DP_GAINS, LOOP_PERIOD_S, DPGains, GainSchedule
 from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix, rotation
 from vessel.params import PARAMS, VesselParams
@@ -45,9 +48,11 @@ class Setpoint:
 class DPController:
     """Paper E's DP controller; it keeps the integral of the pose error between calls."""
 
-    def __init__(self, gains: DPGains = PAPER_E_GAINS, p: VesselParams = PARAMS):
-        self.kp, self.ki, self.kd = (np.asarray(k) for k in (gains.kp, gains.ki, gains.kd))
-        self.integral_limit = np.asarray(gains.integral_limit)
+    def __init__(self, gains: DPGains | GainSchedule = DP_GAINS, p: VesselParams = PARAMS):
+        """`gains`: a schedule, or one set of gains at every speed."""
+        self.schedule = gains if isinstance(gains, GainSchedule) else GainSchedule(gains, gains, (0.0, 1.0))
+        self.ki = np.asarray(self.schedule.slow.ki)
+        self.integral_limit = np.asarray(self.schedule.slow.integral_limit)
         self.M = mass_matrix(p)
         self.p = p
         self.integral = np.zeros(3)
@@ -66,6 +71,7 @@ class DPController:
         self.integral = self.integral + eta_error * dt
         # Anti-windup: the integral is held where its contribution reaches the limit, so it unwinds at once.
         self.integral = np.clip(self.integral, -self.integral_limit / self.ki, self.integral_limit / self.ki)
-        tau_fb = -(R_T @ (self.kp * eta_error + self.ki * self.integral) + self.kd * nu_error)
+        kp, kd = self.schedule.at(float(np.hypot(setpoint.nu[0], setpoint.nu[1])))
+        tau_fb = -(R_T @ (kp * eta_error + self.ki * self.integral) + kd * nu_error)
         tau_ff = self.M @ setpoint.nu_dot + damping(setpoint.nu, self.p) @ setpoint.nu
         return tau_ff + tau_fb

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from control.config import CRUISE_GAINS, DP_GAINS, PAPER_E_GAINS, DPGains, GainSchedule
 from control.dp import DPController, Setpoint
 from control.reference import four_corner
 from vessel.angles import wrap_angle
@@ -65,3 +66,26 @@ def test_integral_contribution_is_held_at_the_anti_windup_limit():
     # Anti-windup lets the integral unwind at once: one step of opposite error moves it off the limit.
     controller.calc_tau_from_tracking_error([-10.0, -10.0, -1.0], np.zeros(3), hold)
     assert np.all(np.abs(controller.ki * controller.integral) < [150.0, 150.0, 200.0])
+
+
+@pytest.mark.parametrize("speed, yaw_kp, yaw_kd", [(0.0, 200.0, 1500.0), (0.5, 200.0, 1500.0), (0.75, 600.0, 3250.0),
+                                                   (1.0, 1000.0, 5000.0), (2.0, 1000.0, 5000.0)])
+def test_heading_gains_are_paper_e_at_docking_speed_and_stiffer_at_transit_speed(speed, yaw_kp, yaw_kd):
+    kp, kd = DP_GAINS.at(speed)
+    np.testing.assert_allclose(kp, [100.0, 100.0, yaw_kp])
+    np.testing.assert_allclose(kd, [1000.0, 1000.0, yaw_kd])
+
+
+def test_the_reference_speed_over_ground_picks_the_gains():
+    # 1 deg of heading error on a 1.2 m/s reference sailing sideways: the transit's heading gain acts.
+    setpoint = Setpoint(eta=np.zeros(3), nu=np.array([0.0, 1.2, 0.0]), nu_dot=np.zeros(3))
+    tau = DPController().calc_tau_from_tracking_error([0.0, 0.0, math.radians(1.0)], setpoint.nu, setpoint, dt=0.0)
+    feed_forward = damping(setpoint.nu) @ setpoint.nu
+    assert tau[2] - feed_forward[2] == pytest.approx(-CRUISE_GAINS.kp[2] * math.radians(1.0))
+
+
+def test_a_schedule_keeps_one_integral_gain():
+    other_ki = DPGains(kp=CRUISE_GAINS.kp, ki=(20.0, 20.0, 40.0), kd=CRUISE_GAINS.kd,
+                       integral_limit=CRUISE_GAINS.integral_limit)
+    with pytest.raises(ValueError, match="^GainSchedule needs the same ki and integral_limit at both ends"):
+        GainSchedule(PAPER_E_GAINS, other_ki, (0.5, 1.0))

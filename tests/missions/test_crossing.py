@@ -63,6 +63,21 @@ def test_paper_h_crossing_keeps_clear_of_land_and_docks_within_tolerance(paper_h
     assert 1000.0 < metrics.distance_m < 1400.0 and metrics.energy_wh > 0.0
 
 
+def test_paper_h_transits_track_the_plans_within_2_m(paper_h):
+    """Issue 5's closed-loop bound (Paper F's sea trial: within 1.5 m); with Paper E's heading gains at
+    transit speed the heading limit-cycles by ±60° and the error reaches 3.4 m (control.config)."""
+    harness, mission = paper_h
+    entry, navs = {e.state: e for e in mission.history}, {round(n.t, 1): n for n in harness.navs}
+    for leg in ("Transit1", "Transit2"):
+        pairs = [(r, navs[round(r.t, 1)]) for r in harness.references
+                 if entry[leg].entered_t <= r.t <= entry[leg].left_t and round(r.t, 1) in navs]
+        errors = [math.hypot(n.north - r.north, n.east - r.east) for r, n in pairs]
+        headings = [abs(wrap_angle(n.psi - r.psi)) for r, n in pairs]
+        print(f"{leg}: {len(pairs)} samples, position error max {max(errors):.2f} m, "
+              f"heading error max {math.degrees(max(headings)):.1f} deg")
+        assert len(pairs) > 0.9 * (entry[leg].left_t - entry[leg].entered_t) / 0.1 and max(errors) < 2.0
+
+
 def test_paper_h_crossing_drives_the_vessel_only_while_it_runs(paper_h):
     harness, mission = paper_h
     started, finished = mission.started_t, mission.history[-1].entered_t

@@ -1,14 +1,10 @@
 """The DP controller tracking a planned trajectory in the simulator plant, in-process (Paper F §V).
 
-    track(trajectory, wind_ne, gains=CRUISE_GAINS) -> Tracked(t, eta, position_error, energy_wh)
+    track(trajectory, wind_ne) -> Tracked(t, eta, position_error, energy_wh)
 
-10 Hz DP (Paper E §3.4) and allocation, the RK4 plant at 20 Hz, from rest at the plan's first pose;
-energy is int |nu|ᵀ|tau| dt of the force the thrusters deliver (Paper F eq. 24).
-
-CRUISE_GAINS stiffen Paper E's heading loop (K_p 200 -> 1000 N m/rad, K_d 1500 -> 5000 N m s/rad). With
-Paper E's gains the heading limit-cycles by ±50° every minute at a transit's 1.3 m/s, the Munk moment
-(m22 - m11) u v outgrowing K_p ψ~, so the position error reaches 2.9 m on a straight; Paper E §4 itself
-finds them "poorly tuned for heading and yaw rate at speed". With these the error stays below 0.4 m.
+10 Hz DP (Paper E §3.4) with its gains scheduled on speed (control.config.DP_GAINS, as the DP node)
+and allocation, the RK4 plant at 20 Hz, from rest at the plan's first pose; energy is
+int |nu|ᵀ|tau| dt of the force the thrusters deliver (Paper F eq. 24).
 """
 
 from __future__ import annotations
@@ -19,15 +15,12 @@ import numpy as np
 
 from control.allocation import allocate
 from control.config import LOOP_PERIOD_S
-from control.config import PAPER_E_GAINS, DPGains
 from control.dp import DPController, Setpoint
 from planners.types import JOULES_PER_WH, Trajectory
 from sim.plant import Plant, SimState, ThrusterCmd
 from vessel.thrusters import tau_from_thrusters
 
 PLANT_STEPS = 2
-CRUISE_GAINS = DPGains(kp=(100.0, 100.0, 1000.0), ki=PAPER_E_GAINS.ki, kd=(1000.0, 1000.0, 5000.0),
-                       integral_limit=PAPER_E_GAINS.integral_limit)
 
 
 @dataclass(frozen=True)
@@ -38,8 +31,8 @@ class Tracked:
     energy_wh: float
 
 
-def track(trajectory: Trajectory, wind_ne=(0.0, 0.0), gains: DPGains = CRUISE_GAINS) -> Tracked:
-    plant, controller, allocation = Plant(), DPController(gains), None
+def track(trajectory: Trajectory, wind_ne=(0.0, 0.0)) -> Tracked:
+    plant, controller, allocation = Plant(), DPController(), None
     state = SimState(eta=trajectory.eta[0].copy())
     ts, etas, errors, work = [], [], [], 0.0
     for k in range(int(round(trajectory.duration_s / LOOP_PERIOD_S)) + 1):
