@@ -18,7 +18,7 @@ from backend.db import Database, database_url
 from backend.telemetry import Telemetry
 from backend.view3d import View3D
 from backend.api.schemas import VesselState
-from backend.views import mission_public, target_public, vessel_state
+from backend.views import convex_set_public, mission_public, target_public, vessel_state
 from bus import keys
 from bus.messages import SimReply, SimRequest
 from bus.session import Bus, BusConfig
@@ -60,8 +60,11 @@ class Services:
     """The latest public state per vessel, made once per navigation message."""
     state_json: dict[str, bytes] = field(default_factory=dict)
     """The same, serialised once for every GET that reads it before the next message."""
-    _plans_sent: dict[str, object] = field(default_factory=dict)
-    """The plan last sent to clients, per vessel: a plan goes out once, when it is new."""
+    retained: dict[str, dict[str, str]] = field(default_factory=dict)
+    """Per vessel, the last `plan` and `convex_set` message sent: a client that connects later gets
+    them at once (they change every few seconds at most)."""
+    _sent: dict[tuple[str, str], object] = field(default_factory=dict)
+    """The plan and convex set last sent, per vessel and kind: each goes out once, when it is new."""
 
     @classmethod
     def open(cls, settings: Settings, bus_config: BusConfig | None = None) -> "Services":
@@ -96,17 +99,29 @@ class Services:
         return next(iter(self.harbour.berths.values()))
 
     def _announce(self, mission) -> None:
-        """A mission's document, and its plan when that is new, to the vessel's WebSocket clients."""
-        now = mission.ctx.now
+        """A mission's document, and its plan and convex set when new, to the vessel's WebSocket
+        clients; a convex set with no rows says that none is in use any more."""
+        now, vessel = mission.ctx.now, mission.vessel
         document = mission_public(mission, self.runner)
-        self.broadcaster.publish(mission.vessel, json.dumps({"type": "mission", "t": now,
-                                                             **document.model_dump(mode="json")}))
-        if mission.plan is not None and self._plans_sent.get(mission.vessel) is not mission.plan:
-            self._plans_sent[mission.vessel] = mission.plan
-            self.broadcaster.publish(mission.vessel, json.dumps({"type": "plan", "t": now,
-                                                                 **document.plan.model_dump(mode="json")}))
+        self.broadcaster.publish(vessel, json.dumps({"type": "mission", "t": now, **document.model_dump(mode="json")}))
+        if mission.plan is not None and self._is_new(vessel, "plan", mission.plan):
+            self._send_retained(vessel, "plan", {"t": now, **document.plan.model_dump(mode="json")})
             if self.view3d is not None:
-                self.view3d.draw_plan(mission.vessel, mission.plan.eta[:, :2])
+                self.view3d.draw_plan(vessel, mission.plan.eta[:, :2])
+        if self._is_new(vessel, "convex_set", mission.convex_set):
+            self._send_retained(vessel, "convex_set", {"t": now, **convex_set_public(mission.convex_set).model_dump(mode="json")})
+            if self.view3d is not None:
+                self.view3d.draw_convex_set(vessel, mission.convex_set)
+
+    def _is_new(self, vessel: str, kind: str, value: object) -> bool:
+        if self._sent.get((vessel, kind)) is value:
+            return False
+        self._sent[(vessel, kind)] = value
+        return True
+
+    def _send_retained(self, vessel: str, kind: str, body: dict) -> None:
+        text = self.retained.setdefault(vessel, {})[kind] = json.dumps({"type": kind, **body})
+        self.broadcaster.publish(vessel, text)
 
     def _broadcast(self, vessel: str, kind: str, message) -> None:
         """Each nav message makes the vessel's public state once, for every reader and client; once

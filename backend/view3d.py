@@ -26,7 +26,9 @@ LAND_HEIGHT_M = 2.0
 HULL_HEIGHT_M = 1.2
 """Choice: the hull drawn 1.2 m high (milliAmpere's freeboard and deck, roughly)."""
 LAND_COLOR, WATER_COLOR, HULL_COLOR = (150, 140, 120), (60, 110, 160), (240, 240, 245)
-PLAN_COLOR, TRAFFIC_COLOR = (255, 170, 0), (220, 60, 60)
+PLAN_COLOR, TRAFFIC_COLOR, CONVEX_SET_COLOR = (255, 170, 0), (220, 60, 60), (42, 157, 143)
+CONVEX_SET_EXTENT_M = 50.0
+"""Choice: how far from the vessel a side that no row of the convex set closes is drawn, m (as the console)."""
 
 
 def enu(ne: np.ndarray, z: float = 0.0) -> np.ndarray:
@@ -111,6 +113,19 @@ class View3D:
         segments = np.stack([points[:-1], points[1:]], axis=1)
         self._drawn["plan"][vessel] = self.server.scene.add_line_segments(
             f"/plan/{vessel}", segments, PLAN_COLOR, thickness=0.4, visible=self._layers["plan"].value)
+
+    def draw_convex_set(self, vessel: str, convex) -> None:
+        """The docking plan's convex set (planners.convex_set.ConvexSet) as its outline on the water;
+        None removes it."""
+        drawn = self._drawn["convex_set"]
+        if vessel in drawn:
+            drawn.pop(vessel).remove()
+        if convex is None:
+            return
+        points = enu(convex.vertices(CONVEX_SET_EXTENT_M), 0.15)
+        segments = np.stack([points, np.roll(points, -1, axis=0)], axis=1)
+        drawn[vessel] = self.server.scene.add_line_segments(
+            f"/convex_set/{vessel}", segments, CONVEX_SET_COLOR, thickness=0.3, visible=self._layers["convex_set"].value)
 
     def draw_lidar(self, vessel: str, ne: np.ndarray) -> None:
         self._drawn["lidar"][vessel] = self.server.scene.add_point_cloud(

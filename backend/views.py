@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from backend.api.schemas import (HistoryEntryPublic, MissionMetrics, MissionPublic, MissionRef, Pose, PosePublic,
+from backend.api.schemas import (ConvexSetPublic, HistoryEntryPublic, MissionMetrics, MissionPublic, MissionRef, Pose, PosePublic,
                                  TargetPublic, ThrusterPublic, TrajectoryPointPublic, TrajectoryPublic, Velocity,
                                  VesselState, WindPublic, heading_deg_from)
 from backend.telemetry import Telemetry
@@ -13,6 +13,7 @@ from maps.geodesy import ned_to_wgs84
 from maps.harbour import HarbourMap
 from missions.mission import Mission
 from missions.runner import MissionRunner
+from planners.convex_set import ConvexSet
 from planners.types import Trajectory
 
 
@@ -34,6 +35,13 @@ def trajectory_public(trajectory: Trajectory, status: str, solve_time_s: float |
               for t, eta, nu in zip(trajectory.t, trajectory.eta, trajectory.nu)]
     return TrajectoryPublic(points=points, duration_s=trajectory.duration_s, energy_wh=trajectory.energy_wh,
                             length_m=trajectory.length_m, solve_time_s=solve_time_s, status=status)
+
+
+def convex_set_public(convex: ConvexSet | None) -> ConvexSetPublic:
+    """The set's rows; none (no rows) when no docking plan keeps to a set."""
+    if convex is None:
+        return ConvexSetPublic(A=[], b=[], contacts=[])
+    return ConvexSetPublic(A=convex.A.tolist(), b=convex.b.tolist(), contacts=convex.contacts.tolist())
 
 
 def mission_ref(mission: Mission | None) -> MissionRef | None:

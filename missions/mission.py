@@ -4,7 +4,7 @@
         .start(now, nav) -> Refusal | None  Ready -> under way (the machine's 'start')
         .tick(now, nav) -> Setpoint | None  one 10 Hz step: watchdogs, then the active phases
         .safe_mode(now, reason), .abort(now, reason), .rearm(now)
-        .state, .active_states, .history, .plan, .situations, .error, .terminal, .describe()
+        .state, .active_states, .history, .plan, .convex_set, .situations, .error, .terminal, .describe()
     MissionEvent(t, level, message)         what listeners (persistence, the bus) are told
 
 The machine (missions.machine) decides which phases are active; this class wires its conditions and
@@ -98,6 +98,12 @@ class Mission:
         """The plan's time less bus time: a transit plan keeps its planner's clock (from 0, and a
         pause shifts it), a docking plan is stamped on the bus clock (0)."""
         return getattr(self.active.get("phase"), "offset", 0.0)
+
+    @property
+    def convex_set(self):
+        """The convex set the docking plan in use keeps the footprint in (planners.convex_set.ConvexSet),
+        or None when no docking phase plans."""
+        return getattr(self.active.get("phase"), "convex_set", None)
 
     @property
     def situations(self) -> tuple:

@@ -25,6 +25,7 @@ from missions.guards import AtRest
 from missions.legs import Leg, LegKind, hull_in_water
 from missions.planning import Job, Planners, PlanWorker, TransitRequest
 from planners.colav import ColavPlanner, Situation, TargetSituation, TargetTrack
+from planners.convex_set import ConvexSet
 from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 
@@ -162,6 +163,7 @@ class DockingPhase(Phase):
         self.guard = AtRest(self.goal, self.tolerance)
         self.hold = Setpoint.hold(ctx.eta)
         self.trajectory: Trajectory | None = None
+        self.convex_set: ConvexSet | None = None  # the set self.trajectory keeps its footprint in
         self.failures = self.unreachable = 0
         self.stale = False
         self.job: Job | None = None
@@ -217,6 +219,7 @@ class DockingPhase(Phase):
                                                   f"({result.status.value}); joining the transit trajectory.")
         if result:
             self.trajectory, self.failures, self.stale = result.trajectory, 0, False
+            self.convex_set = self.session.convex_set
             return Step(trigger="solved" if first else None)
         self.failures += 1
         reason = f"{self.name}: the docking planner failed ({result.status.value}: {result.message or 'no plan'})"

@@ -28,6 +28,7 @@ import numpy as np
 
 from maps.harbour import HarbourMap
 from missions.config import LOCKSTEP_LATENCY_S, PLANNER_GRACE_S
+from planners.convex_set import ConvexSet
 from planners.docking import DockingMPC, DockingProblem
 from planners.transit.planner import plan_transit
 from planners.transit.problem import TransitProblem
@@ -50,6 +51,8 @@ class TransitRequest:
 
 class DockingSession(Protocol):
     """A docking MPC towards one goal (planners.docking.DockingMPC's shape)."""
+
+    convex_set: ConvexSet | None  # the set of the last replan
 
     def due(self, now: float) -> bool: ...
 

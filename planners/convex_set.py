@@ -46,6 +46,22 @@ class ConvexSet:
         """Per point (n, 2): inside, allowing `tolerance` metres outside each boundary."""
         return np.all(np.atleast_2d(points) @ self.A.T <= self.b + tolerance, axis=1)
 
+    def vertices(self, extent_m: float) -> np.ndarray:
+        """The set's corners (n, 2) in order, within the square of half-width extent_m about the seed
+        (the bound where no row closes it): Sutherland-Hodgman, one row at a time."""
+        polygon = self.seed + extent_m * np.array([[-1.0, -1.0], [-1.0, 1.0], [1.0, 1.0], [1.0, -1.0]])
+        for a, b in zip(self.A, self.b):
+            slack = b - polygon @ a  # >= 0 inside
+            following = np.roll(np.arange(len(polygon)), -1)
+            clipped = []
+            for i, j in enumerate(following):
+                if slack[i] >= 0:
+                    clipped.append(polygon[i])
+                if (slack[i] >= 0) != (slack[j] >= 0):
+                    clipped.append(polygon[i] + slack[i] / (slack[i] - slack[j]) * (polygon[j] - polygon[i]))
+            polygon = np.array(clipped).reshape(-1, 2)
+        return polygon
+
 
 def convex_set(seed: np.ndarray, segments: np.ndarray = np.empty((0, 2, 2)), points: np.ndarray = np.empty((0, 2)),
                *, k: int | None, sigma: np.ndarray | None = None) -> ConvexSet:

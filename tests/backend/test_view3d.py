@@ -10,8 +10,9 @@ import pytest
 
 from shapely.geometry import Polygon
 
-from backend.view3d import View3D, enu, extruded, heading_quaternion
+from backend.view3d import CONVEX_SET_EXTENT_M, View3D, enu, extruded, heading_quaternion
 from maps.loader import load_map
+from planners.convex_set import convex_set
 from tests.api.conftest import OBSERVER, embedded
 from tests.utils.network import free_port
 from tests.utils.waiting import wait_for
@@ -55,3 +56,22 @@ def test_brattora_land_is_extruded_without_holes():
     land = harbour.land.intersection(harbour.boundary)
     for polygon in getattr(land, "geoms", [land]):
         assert top_area(*extruded(polygon, 2.0), 2.0) == pytest.approx(polygon.area, rel=1e-9)
+
+
+def test_the_convex_set_is_outlined_and_removed(tmp_path):
+    """draw_convex_set: the docking set's outline on the water at its corners; None takes it away."""
+    harbour = load_map("box_harbour")
+    view = View3D(harbour, "127.0.0.1", free_port())
+    try:
+        seed = np.array(harbour.boundary.centroid.coords[0])
+        convex = convex_set(seed, harbour.edges, k=8)
+        view.draw_convex_set("v", convex)
+        outline = view.server.scene.get_handle_by_name("/convex_set/v")
+        corners = np.unique(np.round(enu(convex.vertices(CONVEX_SET_EXTENT_M), 0.15), 2), axis=0)
+        drawn = np.unique(np.round(outline.points.reshape(-1, 3).astype(float), 2), axis=0)  # viser keeps float32
+        assert len(corners) >= 3 and drawn.shape == corners.shape
+        np.testing.assert_allclose(drawn, corners, atol=0.011)
+        view.draw_convex_set("v", None)
+        assert view.server.scene.get_handle_by_name("/convex_set/v") is None
+    finally:
+        view.close()

@@ -143,3 +143,18 @@ def test_new_set_is_taken_only_if_the_previous_plan_stays_inside():
     assert accept_new_set(current, shrunk, plan_corners) is shrunk
     assert accept_new_set(current, shrunk, plan_corners + [0.5005, 0.0]) is shrunk  # within the 1 mm tolerance
     assert accept_new_set(current, shrunk, plan_corners + [0.51, 0.0]) is current
+
+
+@settings(deadline=None)
+@given(seed=seeds, segments=few_segments, points=few_points)
+def test_vertices_outline_the_set_within_the_drawing_square(seed, segments, points):
+    """ConvexSet.vertices (what the 3D view draws): every corner in the set and the square, on one of
+    their lines, and the outline around the seed."""
+    assume(_clear_of_seed(seed, segments, points))
+    result, extent = convex_set(seed, segments, points, k=K_DOCKING), 30.0
+    corners = result.vertices(extent)
+    slack = result.b - corners @ result.A.T
+    to_square = extent - np.abs(corners - seed).max(axis=1)
+    assert (slack >= -1e-6).all() and (to_square >= -1e-6).all()
+    assert (np.minimum(np.abs(slack).min(axis=1, initial=np.inf), to_square) < 1e-6).all()
+    assert Polygon(corners).contains(Point(seed))

@@ -111,6 +111,7 @@ class FakeDocking:
     def __init__(self, goal, status: PlanStatus = PlanStatus.EXACT, period_s: float = 10.0):
         self.goal, self.status, self.period_s = np.asarray(goal, float), status, period_s
         self.trajectory: Trajectory | None = None
+        self.convex_set = None  # a straight move in open water keeps to no set
         self.replans: list[float] = []
 
     def due(self, now: float) -> bool:

@@ -19,8 +19,9 @@ import numpy as np
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver
-from backend.api.schemas import (ConvexSetPublic, DockingPlanCreate, DockingPlanPublic, PlanStages, TransitPlanCreate,
+from backend.api.schemas import (DockingPlanCreate, DockingPlanPublic, PlanStages, TransitPlanCreate,
                                  TransitPlanPublic, TrajectoryPointPublic, heading_deg_from)
+from backend.views import convex_set_public
 from maps import MapNotFound, load_map
 from planners.docking import DockingMPC, DockingProblem
 from planners.transit import TransitProblem, plan_transit
@@ -71,8 +72,7 @@ def plan_docking(body: DockingPlanCreate, _role: CurrentObserver) -> DockingPlan
                              energy_wh=result.energy_wh if trajectory else 0.0,
                              length_m=trajectory.length_m if trajectory else 0.0,
                              solve_time_s=sum(result.solve_times.values()), status=result.status.value,
-                             convex_set=None if convex is None else ConvexSetPublic(
-                                 A=convex.A.tolist(), b=convex.b.tolist(), contacts=convex.contacts.tolist()),
+                             convex_set=None if convex is None else convex_set_public(convex),
                              message=result.message)
 
 

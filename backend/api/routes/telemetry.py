@@ -1,8 +1,9 @@
 """WebSocket telemetry (CONTRACT.md): `/api/v1/ws/telemetry?vessel={id}&token={token}` streams JSON
 messages `{"type", "t", ...}`: `state` at the navigation rate (10 Hz), `event` as they happen, and
-`plan`, `mission`, `lidar`, `traffic` and `situations` (each target's COLREGs situation while a
-transit's collision avoidance classifies traffic: `bus.messages.Situations`). CONTRACT.md's
-`convex_set` is not sent yet.
+`plan`, `mission`, `lidar`, `traffic`, `convex_set` (the set the docking plan in use keeps to; no
+rows once none is) and `situations` (each target's COLREGs situation while a transit's collision
+avoidance classifies traffic: `bus.messages.Situations`). A client that connects gets the latest
+state, plan and convex set at once.
 A browser cannot set headers on a WebSocket, so the token travels in the query."""
 
 from __future__ import annotations
@@ -38,6 +39,8 @@ async def telemetry(websocket: WebSocket, vessel: str = "", token: str = "") -> 
         state = services.states.get(vessel)
         if state is not None:  # a first picture at once, not at the next tick
             await websocket.send_text(json.dumps({"type": "state", **state.model_dump()}))
+        for text in list(services.retained.get(vessel, {}).values()):  # and the plan and set in use
+            await websocket.send_text(text)
         while (text := await client.next()) is not None:
             await websocket.send_text(text)
         await websocket.close(code=1008, reason="This client read too slowly and was dropped.")

@@ -29,9 +29,10 @@ export class PlanLayer {
     this.preview.setLatLngs(points.map((p) => this.view.toLatLng(p)));
   }
 
-  /** The set, around the vessel (which it holds), out to 50 m where no half-plane closes it. */
+  /** The set, around the vessel (which it holds), out to 50 m where no half-plane closes it; a set
+   * without rows is the backend saying that no docking plan keeps to one any more. */
   showConvexSet(set: ConvexSet, vessel: Ned): void {
-    const polygon = halfPlanePolygon(set.A, set.b, vessel, CONVEX_SET_EXTENT_M);
+    const polygon = set.A.length ? halfPlanePolygon(set.A, set.b, vessel, CONVEX_SET_EXTENT_M) : [];
     this.convexSet.setLatLngs(polygon.map((p) => this.view.toLatLng(p)));
   }
 }

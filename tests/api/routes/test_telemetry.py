@@ -3,6 +3,7 @@ from __future__ import annotations
 import asyncio
 import json
 import time
+from dataclasses import replace
 
 import pytest
 from starlette.websockets import WebSocketDisconnect
@@ -10,8 +11,9 @@ from starlette.websockets import WebSocketDisconnect
 from backend.broadcast import CLIENT_QUEUE, DROP_LIMIT, Broadcaster
 from bus import keys
 from bus.messages import Event
+from missions.planning import default_planners
 from tests.api.conftest import OBSERVER, embedded
-from tests.utils.planners import fake_planners
+from tests.utils.planners import FakeTransit, fake_planners
 from tests.utils.waiting import wait_for
 
 
@@ -128,3 +130,32 @@ def test_situations_reach_the_stream_while_a_transit_meets_traffic(client, opera
     target = message["targets"][0]
     assert target["id"] == "ho" and target["situation"] in ("safe", "head_on")
     assert target["distance"] > 0.0 and set(target) == {"id", "situation", "t_cpa", "d_cpa", "t_crit", "distance"}
+
+
+def test_the_docking_convex_set_reaches_the_stream_and_is_withdrawn(client, operator):
+    """Undocking with Paper G's MPC: the set of each replan goes out as `convex_set`, a client that
+    connects meanwhile gets it at once, and once the mission is aborted a set without rows says so."""
+    services = client.app.state.services
+    services.runner.planners = replace(default_planners(services.harbour), transit=FakeTransit(services.harbour))
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        created = client.post("/api/v1/missions", json={"vessel": "milliampere", "kind": "crossing",
+                                                        "to_berth": "breakwater_quay"}, headers=operator).json()
+        assert client.post(f"/api/v1/missions/{created['id']}/start", headers=operator).status_code == 200
+        convex = _next_of(ws, "convex_set")
+        assert 1 <= len(convex["A"]) == len(convex["b"]) == len(convex["contacts"]) <= 8
+        nav = services.runner.nav("milliampere")
+        assert all(a_n * nav.north + a_e * nav.east < b for (a_n, a_e), b in zip(convex["A"], convex["b"]))
+        with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as late:
+            kinds = [json.loads(late.receive_text())["type"] for _ in range(3)]
+        assert "convex_set" in kinds
+        assert client.post(f"/api/v1/missions/{created['id']}/abort", headers=operator).status_code == 200
+        withdrawn = _next_of(ws, "convex_set")
+    assert withdrawn["A"] == withdrawn["b"] == withdrawn["contacts"] == []
+
+
+def _next_of(ws, kind: str, limit: int = 3000) -> dict:
+    for _ in range(limit):
+        message = json.loads(ws.receive_text())
+        if message["type"] == kind:
+            return message
+    raise AssertionError(f"No {kind!r} message in {limit} messages.")
