@@ -7,12 +7,15 @@ Goals: each leg <= 5 s in total (thesis: 31 s), the OCP's time cut >= 80 % by th
 84 %), energy within 2 % of the best of the three. Each solver is built on its first plan and reused after
 (CasADi builds it at its first solve), so every plan runs twice: the first time (with the build) is
 shown as "first", the table is of the second. Times are wall seconds; on a shared machine they swing
-with its load, so the CPU seconds of the second plan are shown too (the planner runs on one thread).
+with its load, so the CPU seconds and the Ipopt iterations of the second plan are shown too (the planner
+runs on one thread), and the load average.
 """
 
 from __future__ import annotations
 
 import math
+import os
+import re
 import time
 
 import numpy as np
@@ -30,32 +33,38 @@ def _problem(leg) -> TransitProblem:
     return TransitProblem(load_map("brattora"), start, goal)
 
 
-def measure() -> list[tuple[str, str, float, float, object]]:
-    """(leg, pipeline, first plan's wall s, second plan's CPU s, second plan's result) per leg and pipeline."""
+def measure() -> list[tuple[str, str, float, float, int, object]]:
+    """(leg, pipeline, first plan's wall s, second plan's CPU s, its Ipopt iterations, its result) per leg
+    and pipeline."""
     rows = []
     for pipeline in Pipeline:
         for name, leg in LEGS.items():
             started = time.monotonic()
             plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline)
             first = time.monotonic() - started
+            messages = []
             cpu = time.process_time()
-            result = plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline)
-            rows.append((name, pipeline.value, first, time.process_time() - cpu, result))
+            result = plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline, on_progress=messages.append)
+            cpu = time.process_time() - cpu
+            found = re.search(r"(\d+) iterations", " ".join(messages))  # planner's "stage 2 ... in s, n iterations"
+            iterations = int(found.group(1)) if found else -1
+            rows.append((name, pipeline.value, first, cpu, iterations, result))
     return rows
 
 
 def main() -> None:
     rows = measure()
+    print(f"load average {' '.join(f'{load:.2f}' for load in os.getloadavg())} on {os.cpu_count()} cores")
     print(f"{'leg':<10} {'pipeline':<8} {'status':<10} {'search s':>8} {'OCP s':>7} {'total s':>7} {'CPU s':>6} "
-          f"{'first s':>7} {'energy Wh':>9} {'duration s':>10} {'length m':>8}")
-    for name, pipeline, first, cpu, r in rows:
+          f"{'iters':>5} {'first s':>7} {'energy Wh':>9} {'duration s':>10} {'length m':>8}")
+    for name, pipeline, first, cpu, iterations, r in rows:
         search, ocp = r.solve_times.get("search", math.nan), r.solve_times.get("ocp", math.nan)
         duration = r.trajectory.duration_s if r else math.nan
         length = r.trajectory.length_m if r else math.nan
         print(f"{name:<10} {pipeline:<8} {r.status.value:<10} {search:8.2f} {ocp:7.2f} {search + ocp:7.2f} {cpu:6.2f} "
-              f"{first:7.2f} {r.energy_wh:9.2f} {duration:10.1f} {length:8.1f}")
+              f"{iterations:5d} {first:7.2f} {r.energy_wh:9.2f} {duration:10.1f} {length:8.1f}")
     for name in LEGS:
-        by = {p: r for n, p, _, _, r in rows if n == name}
+        by = {p: r for n, p, _, _, _, r in rows if n == name}
         warm, cold = by[Pipeline.PAPER_F.value], by[Pipeline.COLD.value]
         best = min(r.energy_wh for r in by.values() if r)
         cut = 1 - warm.solve_times["ocp"] / cold.solve_times["ocp"]

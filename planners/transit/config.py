@@ -67,7 +67,14 @@ PRIMITIVE_STEP_S = 1.0
 
 # ---- stage 2 (Paper F §IV)
 RAMP_S = 20.0
-"""Choice: the warm start's speed ramps from and to rest over this long (about m11 U_nom / 200 N)."""
+"""Choice: the warm start's speed ramps from rest to U_nom in this long (about m11 U_nom / 200 N)."""
+SMOOTHING_M = 15.0
+"""Choice: the width (Gaussian sigma, m along the path) over which the warm start's zigzag is smoothed
+inside the corridor (planners.transit.warm_start.straightened), about 10 s at U_nom."""
+SMOOTHING_STEP_M = 1.0
+"""Choice: the spacing of the path samples that the smoothing works on."""
+MOVING_MS = 0.2
+"""Choice: below this speed a warm-start point is turning at rest: it keeps the search's heading, not the course."""
 SMOOTH_ABS_EPS = 1e-3
 """Choice: |a| ~ sqrt(a² + ε²) in the planning model's damping and wind load (planners.transit.model)."""
 WIND_NUDGE_MS = (1e-6, 0.0)
@@ -76,11 +83,12 @@ MAX_HALF_PLANES = 12                      # m_k <= 12, Paper F §IV-A
 STEP_S = 1.0                              # h*, Paper F §IV-B; N = floor(t_f*/h*) + 1
 COLLOCATION_DEGREE = 3                    # Legendre points per interval, Paper F §IV-B
 MU_INIT_WARM = 1e-6                       # Ipopt mu_init for a warm start, Paper F §IV-B
-INTERVAL_CLASSES = (100, 200, 300, 400, 500, 600, 800, 1000, 1200)
+INTERVAL_CLASSES = (50, 100, 150, 200, 250, 300, 350, 400, 450, 500, 600, 700, 800, 1000, 1200)
 """Choice: the fixed interval counts a stage-2 solver is built for. A plan takes the smallest class with
 N >= floor(t_f*/h*) + 1 (so h = t_f/N <= h*); each class is built once (about 10 s of CPU at N = 500,
 mostly CasADi expanding the NLP to SX for fast derivatives) and then re-solved with new parameters.
-Coarse classes, so that a harbour's legs share a solver."""
+Every 50 up to 500, so that a leg solves at most ~10 % more intervals than it needs (an Ipopt iteration
+costs about in proportion to N) while a harbour's legs still share a handful of solvers."""
 IPOPT_TOL = 1e-6
 """Choice: Ipopt's convergence tolerance (Paper F gives no other Ipopt option)."""
 IPOPT_MAX_ITER = 1000

@@ -3,7 +3,7 @@
     plan_transit(problem, *, deadline_s=inf, on_progress=None, pipeline=Pipeline.PAPER_F) -> PlanResult
 
 Pipelines, one code path with the stage-1 guess and the transcription as the differences:
-    PAPER_F   hybrid A* warm start, collocation, free final time (Paper F)
+    PAPER_F   hybrid A* warm start (straightened in its corridor), collocation, free final time (Paper F)
     COLD      the same corridor and OCP, started from the straight line instead of the search (Paper F's
               corridor needs the search, so only the initial guess is taken away)
     PAPER_C   grid A*, waypoint reduction, arcs with artificial speed; multiple-shooting RK4, fixed final
@@ -29,7 +29,7 @@ from planners.transit.paper_c import paper_c_guess
 from planners.transit.problem import TransitProblem, check_poses
 from planners.transit.search import hybrid_a_star
 from planners.transit.transcription import Collocation, MultipleShooting
-from planners.transit.warm_start import ramped
+from planners.transit.warm_start import ramped, straightened
 from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 from vessel.kinetics import state_dot
@@ -83,7 +83,9 @@ def plan_transit(problem: TransitProblem, *, deadline_s: float = math.inf,
 
     # ---- stage 2: the OCP in the corridor about the warm start
     A_n, A_e, b = half_planes(corridor(problem.harbour, X_guess[:2].T), problem.clearance_m)
-    if pipeline is Pipeline.COLD:
+    if pipeline is Pipeline.PAPER_F:
+        X_guess, U_guess = straightened(X_guess, (A_n, A_e, b), tf_guess / N, problem.wind_ne)
+    elif pipeline is Pipeline.COLD:
         X_guess, U_guess = straight_line(start, goal, N, tf_guess)
     method = Collocation(COLLOCATION_DEGREE) if pipeline is not Pipeline.PAPER_C else MultipleShooting(PAPER_C_RK4_STEPS)
     ocp = transit_ocp(N, method, None if pipeline is Pipeline.COLD else MU_INIT_WARM)
