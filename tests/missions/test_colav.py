@@ -30,25 +30,36 @@ the transit begins: about half-way along the reach, at the stand-in plan's cruis
 ALONG, STARBOARD = np.array([math.cos(COURSE), math.sin(COURSE)]), np.array([-math.sin(COURSE), math.cos(COURSE)])
 
 
-@pytest.fixture(scope="module")
-def head_on(brattora):
-    harness, bus = open_harness(brattora, START)
+def sail_into(harbour, start, waypoint, relative_course: float, offset_m: float = 0.0):
+    """A waypoint mission from `start`, and, once its Transit runs, target 'ho' or 'so' on a collision
+    course (relative_course: its course less the ownship's), offset_m to starboard of the meeting
+    point; sailed until the mission ends. Returns the harness, its bus, the mission, the traffic and
+    situations heard, and when the target was added."""
+    harness, bus = open_harness(harbour, start)
     traffic, situations = [], []
     bus.subscribe(keys.TRAFFIC, Traffic, lambda _k, m: traffic.append(m))
     bus.subscribe(keys.situations(V), Situations, lambda _k, m: situations.append(m))
-    mission = harness.runner.create_waypoints(V, [WAYPOINT])
+    mission = harness.runner.create_waypoints(V, [waypoint])
     assert harness.runner.start(mission.id) is None
     assert harness.run_until(lambda: mission.state == "Transit", limit_s=30.0, chunk_s=0.5)
-    transit = mission.active["phase"]
-    meet = transit.trajectory.sample(harness.sim.t + transit.offset + MEET_AFTER_S).eta[:2] + 1.0 * STARBOARD
-    start = meet + TARGET_SPEED * MEET_AFTER_S * ALONG
-    reply = harness.sim.submit(SimRequest(request=AddTarget(id="ho", north=start[0], east=start[1],
-                                                            course=wrap_angle(COURSE + math.pi),
+    transit, own = mission.active["phase"], start[2]
+    starboard = np.array([-math.sin(own), math.cos(own)])
+    meet = transit.trajectory.sample(harness.sim.t + transit.offset + MEET_AFTER_S).eta[:2] + offset_m * starboard
+    course = wrap_angle(own + relative_course)
+    origin = meet - TARGET_SPEED * MEET_AFTER_S * np.array([math.cos(course), math.sin(course)])
+    tid = "ho" if abs(relative_course) > d(90.0) else "so"
+    reply = harness.sim.submit(SimRequest(request=AddTarget(id=tid, north=origin[0], east=origin[1], course=course,
                                                             speed=TARGET_SPEED, length=10.0)))
     assert reply.ok, reply.error
     added_t = harness.sim.t
     harness.run_until(lambda: mission.terminal, limit_s=900.0)
-    yield harness, mission, traffic, situations, added_t
+    return harness, bus, mission, traffic, situations, added_t
+
+
+@pytest.fixture(scope="module")
+def head_on(brattora):
+    harness, bus, *rest = sail_into(brattora, START, WAYPOINT, math.pi, offset_m=1.0)
+    yield harness, *rest
     harness.close()
     bus.close()
 
@@ -135,3 +146,35 @@ def test_a_collision_avoidance_that_keeps_failing_fails_the_transit_and_the_vess
     assert harness.said("warning", reason + "; keeping to the plan.")  # nothing needed avoiding yet
     assert mission.state == "Failed" and mission.error == reason + "."
     assert harness.runner.mode(V) == "idle"
+
+
+@pytest.fixture(scope="module")
+def stand_on(brattora):
+    """The reach sailed the other way (open water to port), a target crossing from port that never
+    gives way: the ownship stands on, then acts in the emergency."""
+    harness, bus, *rest = sail_into(brattora, WAYPOINT[:2] + (COURSE + math.pi,), START[:2] + (COURSE + math.pi,),
+                                    d(90.0))
+    yield harness, *rest
+    harness.close()
+    bus.close()
+
+
+def test_standing_on_it_acts_in_the_emergency_without_turning_to_port(stand_on):
+    """Rule 17: course and speed kept until the emergency, then no turn to port for a vessel on the
+    port side (17(c)); the transit still finishes."""
+    harness, mission, traffic, situations, added_t = stand_on
+    assert mission.state == "Finished", mission.error
+    seen = [(m.t, s.situation) for m in situations for s in m.targets if s.id == "so"]
+    assert {"stand_on", "emergency"} <= {name for _, name in seen}
+    em = [t for t, name in seen if name == "emergency"]
+    own, target = _own_and_target(harness, traffic, added_t)
+    distance = np.hypot(*(own - target).T)
+    print(f"least distance {distance.min():.1f} m; emergency from {em[0]:.1f} to {em[-1]:.1f} s")
+    assert distance.min() > SAFETY_RADIUS_M
+    course = COURSE + math.pi
+    during = [n for n in harness.navs if em[0] <= n.t <= em[-1]]
+    most_to_port = min(during, key=lambda n: wrap_angle(n.psi - course))
+    print(f"heading at its most to port {math.degrees(wrap_angle(most_to_port.psi - course)):+.1f} deg at {most_to_port.t:.1f} s")
+    assert math.degrees(wrap_angle(most_to_port.psi - course)) > -5.0
+    before = [n for n in harness.navs if added_t <= n.t < em[0] - 1.0]
+    assert max(abs(wrap_angle(n.psi - course)) for n in before) < d(3.0)  # stood on
