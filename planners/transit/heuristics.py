@@ -44,9 +44,16 @@ class GridCost:
     cost_per_m: float    # J/m on the cheapest course (without wind: on every course)
 
     def at(self, points: np.ndarray) -> np.ndarray:
-        index = np.rint((np.atleast_2d(points) - self.origin) / self.grid).astype(int)
-        index = np.clip(index, 0, np.array(self.cost.shape) - 1)
-        return self.cost[index[:, 0], index[:, 1]]
+        """The least of the four surrounding nodes' costs plus the cheapest way to them: a point with
+        r_c to spare can still have its nearest node closer than r_c to land."""
+        points = np.atleast_2d(points)
+        corner = np.floor((points - self.origin) / self.grid).astype(int)
+        best = np.full(len(points), np.inf)
+        for offset in ((0, 0), (0, 1), (1, 0), (1, 1)):
+            index = np.clip(corner + offset, 0, np.array(self.cost.shape) - 1)
+            to_node = np.linalg.norm(self.origin + index * self.grid - points, axis=1)
+            best = np.minimum(best, self.cost[index[:, 0], index[:, 1]] + self.cost_per_m * to_node)
+        return best
 
 
 def cruise_cost_per_m(course: np.ndarray, wind_ne) -> np.ndarray:
@@ -77,14 +84,29 @@ def holonomic_table(raster: ClearanceRaster, goal: np.ndarray, wind_ne, grid: fl
         here = (slice(max(0, -di), shape[0] - max(0, di)), slice(max(0, -dj), shape[1] - max(0, dj)))
         there = (slice(max(0, di), shape[0] - max(0, -di)), slice(max(0, dj), shape[1] - max(0, -dj)))
         moves.append((here, there, np.where(usable[here], c, np.inf)))
-    cost = np.full(shape, np.inf)
-    cost[tuple(np.clip(np.rint((goal - origin) / grid).astype(int), 0, np.array(shape) - 1))] = 0.0
+    cost = _goal_nodes(raster, nodes, free, goal, grid, wind_ne)
     while True:
         previous = cost.copy()
         for here, there, c in moves:
             np.minimum(cost[here], cost[there] + c, out=cost[here])
         if np.array_equal(previous, cost):
             return GridCost(cost, origin, grid, float(per_m.min()))
+
+
+def _goal_nodes(raster: ClearanceRaster, nodes: np.ndarray, free: np.ndarray, goal: np.ndarray, grid: float,
+                wind_ne) -> np.ndarray:
+    """The search's seed: the cost of sailing straight to the goal from each free node within two grid
+    steps that has a free line to it (the node nearest the goal may itself lie closer than r_c to
+    land); inf elsewhere."""
+    offset = goal - nodes
+    distance = np.hypot(offset[..., 0], offset[..., 1])
+    near = free & (distance <= 2 * grid)
+    s = np.linspace(0.0, 1.0, int(math.ceil(2 * grid / raster.cell)) + 1)
+    near[near] = raster.is_free(nodes[near][:, None, :] + s[:, None] * offset[near][:, None, :]).all(axis=-1)
+    cost = np.full(distance.shape, np.inf)
+    course = np.arctan2(offset[near][:, 1], offset[near][:, 0])
+    cost[near] = cruise_cost_per_m(course, wind_ne) * distance[near]
+    return cost
 
 
 @dataclass(frozen=True)

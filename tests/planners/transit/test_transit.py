@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from maps import load_map
-from planners.transit import plan_transit
+from planners.transit import TransitProblem, plan_transit
 from planners.transit.clearance import distance_to_obstacles
 from planners.transit.config import BOUNDS, CLEARANCE_M
 from planners.types import PlanStatus
@@ -95,9 +95,22 @@ def test_time_budget_is_honoured(paper_h_plans):
 
 
 def test_unreachable_goal_is_infeasible_at_once():
-    """With r_c = 15 m the inner harbour's mouth closes: (36, -66) is 20 m from land, but walled in."""
+    """box_harbour's outer ring (the goal 11.7 m from land) is walled off from its centre at r_c = 8 m."""
     started = time.monotonic()
-    result = plan_transit(problem(((-155.0, -430.0, 0.0), (36.0, -66.0, 0.0)), clearance_m=15.0))
+    result = plan_transit(TransitProblem(load_map("box_harbour"), np.zeros(3), np.array([88.3, 88.3, 0.0]),
+                                         clearance_m=8.0))
     assert result.status is PlanStatus.INFEASIBLE and result.trajectory is None
-    assert result.message == "No route keeps 15 m from land between the start and the goal."
+    assert result.message == "No route keeps 8 m from land between the start and the goal."
     assert time.monotonic() - started < 2.0
+
+
+def test_poses_just_outside_the_clearance_are_planned():
+    """A to_berth crossing's stand-offs lie 12.9-13 m from the quays, under a grid step beyond r_c = 10 m,
+    so the grid nodes nearest them are closer than r_c to land: the search starts and ends off the grid."""
+    brattora = load_map("brattora")
+    start, goal = np.array([34.8, 32.9, -1.5]), np.array([44.2, -68.0, 2.4])
+    assert all(10.0 < distance_to_obstacles(brattora, p[:2]) < 13.5 for p in (start, goal))
+    result = plan_transit(TransitProblem(brattora, start, goal))
+    assert result.status is PlanStatus.EXACT
+    samples = np.arange(0.0, result.trajectory.duration_s, SAMPLE_S)
+    assert min(distance_to_obstacles(brattora, result.trajectory.sample(t).eta[:2]) for t in samples) >= CLEARANCE_M - 0.5
