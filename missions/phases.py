@@ -317,7 +317,8 @@ class Transit(Phase):
         self.timeout_s = self.trajectory.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
         self.guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
         self.colav: ColavPlanner | None = None  # built on the worker when traffic first appears
-        self.job: Job | None = None
+        self.job: Job | None = None    # asked for, its result not taken yet
+        self.asked: Job | None = None  # the last one asked for, taken or not
         self.manoeuvre: Trajectory | None = None  # what the DP tracks while avoiding
         self.situations: tuple[TargetSituation, ...] = ()
         self.lag_s = 0.0      # of ColavPlanner's lag, how much the offset already carries
@@ -353,7 +354,10 @@ class Transit(Phase):
         if result is not None:
             self.job = None
             step = self._take(result)
-        if self.job is None and step.trigger is None and (ctx.traffic or self.manoeuvre is not None):
+        # One at a time: a step that timed out is not asked again while it still runs (the first one
+        # also builds the NLP, which takes seconds).
+        free = self.job is None and (self.asked is None or self.asked.future.done())
+        if free and step.trigger is None and (ctx.traffic or self.manoeuvre is not None):
             self._ask(ctx)
         return step
 
@@ -365,7 +369,7 @@ class Transit(Phase):
                 self.colav = ColavPlanner(water=water)
             return self.colav.step(now, eta, nu, nominal, targets)
 
-        self.job = ctx.worker.submit("colav", step, now, config.COLAV_DEADLINE_S)
+        self.job = self.asked = ctx.worker.submit("colav", step, now, config.COLAV_DEADLINE_S)
 
     def _take(self, result) -> Step:
         """A colav step's result (a PlanResult without a trajectory if it crashed or timed out)."""

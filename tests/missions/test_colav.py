@@ -6,12 +6,14 @@ plan and still finishes at the waypoint. The situations reach the bus on the way
 from __future__ import annotations
 
 import math
+import threading
 
 import numpy as np
 import pytest
 
 from bus import keys
 from bus.messages import AddTarget, SimRequest, Situations, Traffic
+from missions import config
 from planners.colav.config import SAFETY_RADIUS_M
 from tests.missions.conftest import open_harness
 from tests.utils.harness import V
@@ -121,6 +123,33 @@ def test_the_situations_are_published_while_the_target_is_about(head_on):
     assert not situations[-1].targets  # the transit ended: the list is emptied once
 
 
+def _transit_with_traffic(harbour, harness_factory):
+    """A waypoint mission in its Transit, and a vessel lying still far ahead: the colav is asked for."""
+    harness = harness_factory(harbour, START)
+    mission = harness.runner.create_waypoints(V, [WAYPOINT])
+    assert harness.runner.start(mission.id) is None
+    assert harness.run_until(lambda: mission.state == "Transit", limit_s=30.0, chunk_s=0.5)
+    far = START[0] + 200.0 * ALONG[0], START[1] + 200.0 * ALONG[1]
+    assert harness.sim.submit(SimRequest(request=AddTarget(id="ho", north=far[0], east=far[1], course=0.0, speed=0.0,
+                                                           length=10.0))).ok
+    return harness, mission
+
+
+class _Hung:
+    """A collision avoidance whose step does not return until the test lets it."""
+
+    calls = 0
+    release = threading.Event()
+
+    def __init__(self, **_):
+        pass
+
+    def step(self, *_):
+        _Hung.calls += 1
+        _Hung.release.wait(timeout=30.0)
+        raise RuntimeError("let go by the test")
+
+
 class _Crashing:
     """A collision avoidance whose every step raises (a bug, say)."""
 
@@ -134,13 +163,7 @@ class _Crashing:
 def test_a_collision_avoidance_that_keeps_failing_fails_the_transit_and_the_vessel_holds(brattora, harness_factory,
                                                                                          monkeypatch):
     monkeypatch.setattr("missions.phases.ColavPlanner", _Crashing)
-    harness = harness_factory(brattora, START)
-    mission = harness.runner.create_waypoints(V, [WAYPOINT])
-    assert harness.runner.start(mission.id) is None
-    assert harness.run_until(lambda: mission.state == "Transit", limit_s=30.0, chunk_s=0.5)
-    far = START[0] + 200.0 * ALONG[0], START[1] + 200.0 * ALONG[1]
-    assert harness.sim.submit(SimRequest(request=AddTarget(id="ho", north=far[0], east=far[1], course=0.0, speed=0.0,
-                                                           length=10.0))).ok
+    harness, mission = _transit_with_traffic(brattora, harness_factory)
     harness.run_until(lambda: mission.terminal, limit_s=30.0, chunk_s=0.5)
     reason = "Transit: the collision avoidance failed (crash: The planner raised RuntimeError: forced by the test.)"
     assert harness.said("warning", reason + "; keeping to the plan.")  # nothing needed avoiding yet
@@ -174,7 +197,26 @@ def test_standing_on_it_acts_in_the_emergency_without_turning_to_port(stand_on):
     course = COURSE + math.pi
     during = [n for n in harness.navs if em[0] <= n.t <= em[-1]]
     most_to_port = min(during, key=lambda n: wrap_angle(n.psi - course))
-    print(f"heading at its most to port {math.degrees(wrap_angle(most_to_port.psi - course)):+.1f} deg at {most_to_port.t:.1f} s")
-    assert math.degrees(wrap_angle(most_to_port.psi - course)) > -5.0
+    to_port = math.degrees(wrap_angle(most_to_port.psi - course))
+    print(f"heading at its most to port {to_port:+.1f} deg at {most_to_port.t:.1f} s")
+    assert to_port > -5.0
     before = [n for n in harness.navs if added_t <= n.t < em[0] - 1.0]
     assert max(abs(wrap_angle(n.psi - course)) for n in before) < d(3.0)  # stood on
+
+
+def test_a_collision_avoidance_that_does_not_answer_times_out_and_is_not_asked_again_meanwhile(
+        brattora, harness_factory, monkeypatch):
+    monkeypatch.setattr("missions.phases.ColavPlanner", _Hung)
+    monkeypatch.setattr(config, "COLAV_DEADLINE_S", 0.2)
+    monkeypatch.setattr("missions.planning.PLANNER_GRACE_S", 0.1)
+    _Hung.calls = 0
+    _Hung.release.clear()
+    harness, mission = _transit_with_traffic(brattora, harness_factory)
+    try:
+        harness.run_for(20.0)
+        assert harness.said("warning", "Transit: the collision avoidance failed (timeout: The colav planner did not "
+                                       "answer in time.); keeping to the plan.")
+        assert _Hung.calls == 1 and mission.state == "Transit"  # the hung step is not asked again; the plan goes on
+        assert harness.references[-1].t > harness.sim.t - 0.5
+    finally:
+        _Hung.release.set()
