@@ -22,8 +22,8 @@ from dataclasses import dataclass
 from functools import cache
 
 # Ipopt's MUMPS calls the OpenBLAS bundled with casadi, which reads this when the first solver loads it.
-# Its threads speed nothing up on these small blocks, but spin: on 2 shared cores a solve took 2x the CPU
-# and up to 2x the wall time of a one-thread solve (bench.transit). A caller's own setting wins.
+# Its threads speed nothing up on these small blocks, but spin: on 2 shared cores a solve took 1.5x the
+# CPU and 1.9x the wall time of a one-thread solve (transit 1, 82 iterations). A caller's setting wins.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import casadi as ca  # noqa: E402  (after the thread count)
