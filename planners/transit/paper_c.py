@@ -26,7 +26,7 @@ from vessel.kinetics import damping
 
 def paper_c_guess(start: np.ndarray, goal: np.ndarray, raster: ClearanceRaster):
     grid = holonomic_table(raster, goal[:2], (0.0, 0.0), neighbours=SIXTEEN[:8])
-    nodes = _descend(grid, start[:2], raster)
+    nodes = _descend(grid, start[:2], goal[:2], raster)
     if nodes is None:
         return None
     waypoints = _reduce(np.vstack([start[:2], nodes, goal[:2]]), raster)
@@ -35,27 +35,35 @@ def paper_c_guess(start: np.ndarray, goal: np.ndarray, raster: ClearanceRaster):
     return _timed(start, goal, path, course)
 
 
-def _descend(grid, start: np.ndarray, raster: ClearanceRaster) -> np.ndarray | None:
-    """The grid's shortest path from the node nearest the start: always step to the neighbour with the
-    least edge plus cost-to-go (the A* path, read off the Dijkstra table)."""
-    node = np.rint((start - grid.origin) / grid.grid).astype(int)
-    if not np.isfinite(grid.cost[tuple(node)]):
+def _descend(grid, start: np.ndarray, goal: np.ndarray, raster: ClearanceRaster) -> np.ndarray | None:
+    """The grid's shortest path (the A* path, read off the Dijkstra table): from the cheapest node about
+    the start that it sees, step to the neighbour with the least edge plus cost-to-go while one is lower;
+    the last node is one of the table's seeds, which see the goal."""
+    def at(node):
+        return grid.origin + node * grid.grid
+
+    corner = np.floor((start - grid.origin) / grid.grid).astype(int)
+    around = [corner + offset for offset in ((0, 0), (0, 1), (1, 0), (1, 1))]
+    around = [n for n in around if np.all(n >= 0) and np.all(n < grid.cost.shape) and np.isfinite(grid.cost[tuple(n)])
+              and _visible(start, at(n), raster)]
+    if not around:
         return None
+    node = min(around, key=lambda n: grid.cost[tuple(n)] + np.hypot(*(at(n) - start)) * grid.cost_per_m)
     path = [node]
-    while grid.cost[tuple(node)] > 0.0:
+    while True:
         best, best_cost, here = None, math.inf, grid.cost[tuple(node)]
         for step in SIXTEEN[:8]:
             neighbour = node + step
             if np.any(neighbour < 0) or np.any(neighbour >= grid.cost.shape) or grid.cost[tuple(neighbour)] >= here:
                 continue
             c = grid.cost[tuple(neighbour)] + np.hypot(*step) * grid.grid * grid.cost_per_m
-            if c < best_cost and _visible(grid.origin + node * grid.grid, grid.origin + neighbour * grid.grid, raster):
+            if c < best_cost and _visible(at(node), at(neighbour), raster):
                 best, best_cost = neighbour, c
         if best is None:
-            return None
+            break
         node = best
         path.append(node)
-    return grid.origin + np.array(path) * grid.grid
+    return at(np.array(path)) if _visible(at(node), goal, raster) else None
 
 
 def _visible(a: np.ndarray, b: np.ndarray, raster: ClearanceRaster) -> bool:

@@ -45,9 +45,9 @@ def test_plan_transit_bad_poses(client, observer, body, detail):
 
 
 def test_plan_transit_unreachable(client, observer):
-    """With r_c = 15 m the inner harbour's mouth closes around (36, -66)."""
+    """box_harbour's outer ring (the goal 11.7 m from land) is walled off from its centre at r_c = 8 m."""
     started = time.monotonic()
-    body = _leg((-155.0, -430.0, 0.0), (36.0, -66.0, 0.0), clearance_m=15.0)
+    body = {**_leg((0.0, 0.0, 0.0), (88.3, 88.3, 0.0), clearance_m=8.0), "map": "box_harbour"}
     response = client.post("/api/v1/plans/transit", json=body, headers=observer)
     assert response.status_code == 200
     assert response.json()["status"] == "infeasible" and response.json()["points"] == []

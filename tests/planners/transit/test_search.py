@@ -9,9 +9,10 @@ import pytest
 
 from maps import load_map
 from planners.transit.clearance import clearance_raster
-from planners.transit.config import BOUNDS, CLEARANCE_M, PRIMITIVES
+from planners.transit.config import BOUNDS, CLEARANCE_M, GRID_M, PRIMITIVES
 from planners.transit.cost import water_work
 from planners.transit.heuristics import cruise_cost_per_m, holonomic_table, nonholonomic_table
+from planners.transit.paper_c import paper_c_guess
 from planners.transit.primitives import load_primitives, solve_primitive
 from planners.transit.search import hybrid_a_star, key
 from tests.planners.transit.conftest import PAPER_H_LEGS, pose
@@ -78,3 +79,19 @@ def test_search_finds_each_paper_h_leg_in_the_goal_cell(raster, leg):
     assert search.x[-1, 2] == pytest.approx(goal[2] + 2 * math.pi * round((search.x[-1, 2] - goal[2]) / (2 * math.pi)))
     assert raster.is_free(search.x[:, :2]).all()
     assert search.cost / 3600 == pytest.approx(search.duration * 0.0, abs=80.0)  # tens of Wh
+
+
+STANDOFFS = (np.array([34.8, 32.9, -1.5]), np.array([44.2, -68.0, 2.4]))
+"""A to_berth crossing's transit poses at Brattøra: 12.9 and 13 m from the quays; the grid node nearest
+the first is closer than r_c to land."""
+
+
+def test_both_warm_starts_leave_and_reach_poses_off_the_grid(raster):
+    start, goal = STANDOFFS
+    assert not raster.is_free(np.rint(start[None, :2] / GRID_M) * GRID_M).any()
+    search = hybrid_a_star(start, goal, (0.0, 0.0), raster)
+    assert search.outcome == "found"
+    t, x, _, _ = paper_c_guess(start, goal, raster)
+    for path in (search.x, x):
+        assert path[0, :2] == pytest.approx(start[:2]) and np.hypot(*(path[-1, :2] - goal[:2])) < GRID_M
+        assert raster.is_free(path[:, :2]).all()
