@@ -75,6 +75,7 @@ class Health(Schema):
     status: Literal["ok"]
     version: str
     map: str = Field(description="id of the harbour map this backend runs (GET /maps/{id})")
+    view_3d_port: int | None = Field(description="port of the 3D supervision view (viser) on this host; null when it is off")
 
 
 class ClockPublic(Schema):

@@ -11,6 +11,19 @@ export const MANUAL_MAX = { surge_n: 1000, sway_n: 1000, yaw_nm: 1800 };
 /** Choice: the track keeps this many points, a point per 0.5 m moved (about 1.5 km). */
 export const TRACK_POINTS = 3000;
 export const TRACK_STEP_M = 0.5;
+/**
+ * Choice: a move between two drawn poses longer than 20 m plus 5 m/s of the sim time between them
+ * is a jump no hull makes (milliAmpere makes about 2 m/s): a reset of the simulator. Counted in sim
+ * time, as at a time scale of 10 a page drawing a few frames a second sees the vessel 10 m apart.
+ */
+export const TRACK_JUMP_M = 20;
+export const TRACK_JUMP_SPEED_M_S = 5;
+/**
+ * Choice: a plan has arrived where it stays within this of its last pose, m and deg: the Dock
+ * guard's tolerance (missions/config.py DOCKED), the tightest a phase ends on.
+ */
+export const PLAN_ARRIVED_M = 0.2;
+export const PLAN_ARRIVED_DEG = 2;
 /** Choice: traffic course vectors show where a target is in this many seconds. */
 export const COURSE_VECTOR_S = 60;
 /** Choice: the velocity plots show the last 2 minutes. */
@@ -24,5 +37,3 @@ export const MANUAL_PERIOD_MS = 200;
 export const MANUAL_HOLD_WALL_S = 0.5;
 /** Choice: safe mode is entered by holding its button this long. */
 export const SAFE_MODE_HOLD_MS = 1200;
-/** The supervision 3D view (viser) listens on this port of the same host (CONTRACT.md). */
-export const VIEW_3D_PORT = 8080;

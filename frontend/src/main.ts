@@ -11,7 +11,6 @@ import "./style.css";
 import { type ApiClient, type VesselState, createApi, unwrap } from "./api/client";
 import { VesselCommands } from "./api/commands";
 import { TokenStore, askForToken } from "./auth";
-import { VIEW_3D_PORT } from "./config";
 import { type LatLon, type NedPose, degToRad, originOf, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
 import { FollowControl } from "./map/follow";
@@ -53,8 +52,7 @@ async function signIn(tokens: TokenStore, api: ApiClient, dialog: HTMLDialogElem
 }
 
 /** The harbour map the backend runs: its id and its GeoJSON in WGS84. */
-async function loadHarbour(api: ApiClient): Promise<{ id: string; geojson: HarbourGeoJson }> {
-  const { map: id } = await unwrap(api.GET("/api/v1/health"));
+async function loadHarbour(api: ApiClient, id: string): Promise<{ id: string; geojson: HarbourGeoJson }> {
   const geojson = await unwrap(api.GET("/api/v1/maps/{map_id}", { params: { path: { map_id: id }, query: { frame: "wgs84" } } }));
   return { id, geojson: geojson as unknown as HarbourGeoJson };  // GeoJSON is checked by the map loader, not the schema
 }
@@ -63,6 +61,12 @@ async function loadHarbour(api: ApiClient): Promise<{ id: string; geojson: Harbo
 async function vesselOrigin(api: ApiClient, vessel: string): Promise<LatLon> {
   const { pose } = await unwrap(api.GET("/api/v1/vessels/{vessel_id}/state", { params: { path: { vessel_id: vessel } } }));
   return originOf({ lat: pose.lat ?? 0, lon: pose.lon ?? 0 }, pose);
+}
+
+/** The 3D view runs on its own port of this host; the link is there only when the view is on. */
+function show3dLink(link: HTMLAnchorElement, port: number | null): void {
+  link.hidden = port === null;
+  if (port !== null) link.href = `${location.protocol}//${location.hostname}:${port}/`;
 }
 
 function telemetryUrl(vessel: string, token: string): string {
@@ -89,13 +93,15 @@ async function main(): Promise<void> {
     location.reload();
   };
   const api = createApi(() => tokens.get(), () => void signInAgain("The backend refused the token; enter a valid one."));
-  $<HTMLAnchorElement>("#view-3d").href = `${location.protocol}//${location.hostname}:${VIEW_3D_PORT}/`;
 
   const [vessel] = await signIn(tokens, api, dialog);
   signedIn = true;
   // Without its map the console still comes up, on an empty chart around the vessel: safe mode
   // and manual control must never hang on a drawing.
-  const harbour = await loadHarbour(api).catch((error: Error) => {
+  const harbour = await unwrap(api.GET("/api/v1/health")).then((health) => {
+    show3dLink($<HTMLAnchorElement>("#view-3d"), health.view_3d_port ?? null);
+    return loadHarbour(api, health.map);
+  }).catch((error: Error) => {
     notice.error(`No harbour map: ${error.message} The chart is empty; every control still works.`);
     return null;
   });
@@ -140,6 +146,7 @@ async function main(): Promise<void> {
       plans.showPreview(plan.points);
       return plan;
     },
+    dropPreview: () => plans.showPreview([]),
     abort: async () => {
       if (missionId) await commands.abort(missionId);
     },
@@ -173,7 +180,7 @@ async function main(): Promise<void> {
     });
   };
   const showState = (state: VesselState) => {
-    own.update(fromPose(state.pose));
+    own.update(fromPose(state.pose), state.t);
     follow.update(state.pose);
     waypoints.setVessel(state.pose);
     thrusters.update(state.thrusters);

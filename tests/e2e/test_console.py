@@ -79,6 +79,11 @@ def test_console_loads_draws_the_harbour_and_the_moving_vessel(console: Page, ba
     expect(console.locator(".berth-label")).to_have_count(len(berths))
     expect(console.locator(".ownship")).to_be_visible()
     expect(console.locator("#mode")).to_have_text("IDLE")
+    # The 3D view's link goes to the port this backend runs it on (the fixture's, not a default).
+    view_3d_port = backend.api.get("/health").json()["view_3d_port"]
+    expect(console.locator("#view-3d")).to_have_attribute("href", f"http://127.0.0.1:{view_3d_port}/")
+    # The events take what the other panels leave of the sidebar, not a strip of a few lines.
+    assert console.locator("ol.events").bounding_box()["height"] > 300
 
     # Moved by hand (safe mode and dead-man pushes ahead), which needs no planner.
     start = backend.state()["pose"]
@@ -130,6 +135,10 @@ def test_waypoints_drag_to_move_and_right_click_to_delete(console: Page, backend
     assert abs(float(length) - math.hypot(n2 - n1, e2 - e1)) <= 0.15
     assert abs(int(bearing) - 45) <= 5 and abs(float(length) - 15 * math.sqrt(2)) <= 1.5  # north-east, longer
     screenshot(console, "2b-waypoints-edited")
+
+    # A vessel at a waypoint is drawn over its marker, not hidden under it.
+    z_index = "e => Number(getComputedStyle(e).zIndex)"
+    assert console.locator(".ownship").evaluate(z_index) > max(m.evaluate(z_index) for m in console.locator(".waypoint-marker").all())
 
     console.locator(".waypoint-marker").nth(0).click(button="right")
     expect(console.locator("ol.waypoints li")).to_have_count(1)
@@ -202,13 +211,18 @@ def test_transit_preview_shows_energy_and_duration_and_draws_the_plan(console: P
     look_at(console, *goal)
     console.mouse.click(*screen_point(console, *goal))
     console.get_by_role("button", name="Preview transit").click()
-    expect(console.locator(".preview-result")).to_have_text("Preview: 0:40 · 3.25 Wh · 30.0 m")
+    expect(console.locator(".preview-result")).to_have_text("Preview to WP1: 0:40 · 3.25 Wh · 30.0 m")
     assert asked[0]["map"] == backend.map_id() and set(asked[0]["start"]) == {"north", "east", "heading_deg"}
     assert math.dist((asked[0]["goal"]["north"], asked[0]["goal"]["east"]), goal) < 0.5
     preview = console.locator(".leaflet-overlay-pane path.plan-preview")
     expect(preview).to_have_count(1)
     assert len(preview.get_attribute("d")) > 10, "the previewed trajectory is drawn"
     screenshot(console, "2c-transit-preview")
+
+    # Another waypoint: the preview no longer answers the route drawn, so it goes.
+    console.mouse.click(*screen_point(console, goal[0], goal[1] + 10.0))
+    expect(console.locator(".preview-result")).to_have_text("")
+    expect(preview).to_have_attribute("d", "M0 0")  # Leaflet's path of a line with no points
 
 
 def test_crossing_started_from_the_berth_picker_advances_the_state_panel(console: Page, backend: Backend):

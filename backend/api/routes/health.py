@@ -13,5 +13,7 @@ VERSION = version("ferry")
 
 @router.get("", response_model=Health)
 async def health(request: Request) -> Health:
-    """Liveness, and the harbour map this backend runs; the only endpoint that needs no token."""
-    return Health(status="ok", version=VERSION, map=request.app.state.settings.map)
+    """Liveness, the harbour map this backend runs and where its 3D view is; the only endpoint that
+    needs no token."""
+    settings = request.app.state.settings
+    return Health(status="ok", version=VERSION, map=settings.map, view_3d_port=settings.viser_port or None)

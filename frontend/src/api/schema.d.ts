@@ -53,7 +53,8 @@ export interface paths {
         };
         /**
          * Health
-         * @description Liveness, and the harbour map this backend runs; the only endpoint that needs no token.
+         * @description Liveness, the harbour map this backend runs and where its 3D view is; the only endpoint that
+         *     needs no token.
          */
         get: operations["health_api_v1_health_get"];
         put?: never;
@@ -624,6 +625,11 @@ export interface components {
             status: "ok";
             /** Version */
             version: string;
+            /**
+             * View 3D Port
+             * @description port of the 3D supervision view (viser) on this host; null when it is off
+             */
+            view_3d_port: number | null;
         };
         /** HistoryEntryPublic */
         HistoryEntryPublic: {

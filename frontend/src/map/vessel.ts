@@ -5,19 +5,20 @@
  */
 
 import L from "leaflet";
-import { type NedPose, distance, hullOutline, radToDeg } from "../geometry";
-import { TRACK_POINTS, TRACK_STEP_M, VESSEL_BEAM_M, VESSEL_LENGTH_M } from "../config";
+import { type NedPose, hullOutline, radToDeg } from "../geometry";
+import { VESSEL_BEAM_M, VESSEL_LENGTH_M } from "../config";
+import { Track } from "../track";
 import type { MapView } from "./view";
 
 const CHEVRON_PX = 28;
-/** Choice: more than this between updates (10 Hz; milliAmpere makes about 2 m/s) is a reset, m. */
-const TRACK_JUMP_M = 20;
+/** Above the waypoint markers (zIndexOffset 1000): a vessel at a waypoint must still be seen. */
+const CHEVRON_Z_OFFSET = 2000;
 
 export class VesselLayer {
   private readonly hull: L.Polygon;
   private readonly chevron: L.Marker;
   private readonly track: L.Polyline;
-  private readonly trackNed: NedPose[] = [];
+  private readonly trackPoints = new Track();
 
   constructor(private readonly view: MapView) {
     this.track = L.polyline([], { color: "#1f6fb2", weight: 2, opacity: 0.7, interactive: false }).addTo(view.map);
@@ -26,6 +27,7 @@ export class VesselLayer {
     this.chevron = L.marker([0, 0], {
       interactive: false,
       keyboard: false,
+      zIndexOffset: CHEVRON_Z_OFFSET,
       icon: L.divIcon({
         className: "ownship",
         iconSize: [CHEVRON_PX, CHEVRON_PX],
@@ -41,7 +43,8 @@ export class VesselLayer {
     this.chevron.getElement()?.classList.toggle("hull-visible", hullPx > CHEVRON_PX);
   }
 
-  update(pose: NedPose): void {
+  /** The vessel at `pose` at sim time `t`. */
+  update(pose: NedPose, t: number): void {
     this.hull.setLatLngs(hullOutline(pose, VESSEL_LENGTH_M, VESSEL_BEAM_M).map((p) => this.view.toLatLng(p)));
     this.chevron.setLatLng(this.view.toLatLng(pose));
     if (!this.chevron.getElement()) {
@@ -49,22 +52,8 @@ export class VesselLayer {
       this.fitChevron();
     }
     this.chevron.getElement()!.querySelector("svg")!.style.transform = `rotate(${radToDeg(pose.psi)}deg)`;
-    const last = this.trackNed[this.trackNed.length - 1];
-    // A jump no hull can make between two updates is a reset of the simulator: the track restarts
-    // rather than draw a line across the harbour.
-    if (last && distance(last, pose) > TRACK_JUMP_M) this.clearTrack();
-    if (!last || distance(last, pose) >= TRACK_STEP_M) {
-      this.trackNed.push(pose);
-      this.track.addLatLng(this.view.toLatLng(pose));
-      if (this.trackNed.length > TRACK_POINTS) {
-        this.trackNed.splice(0, this.trackNed.length - TRACK_POINTS);
-        this.track.setLatLngs(this.trackNed.map((p) => this.view.toLatLng(p)));
-      }
-    }
-  }
-
-  private clearTrack(): void {
-    this.trackNed.length = 0;
-    this.track.setLatLngs([]);
+    const change = this.trackPoints.add(pose, t);
+    if (change === "appended") this.track.addLatLng(this.view.toLatLng(pose));
+    else if (change === "redrawn") this.track.setLatLngs(this.trackPoints.points.map((p) => this.view.toLatLng(p)));
   }
 }

@@ -13,6 +13,8 @@ import type { Route } from "../route";
 export interface PlanActions {
   startWaypoints(poses: NedPose[]): Promise<void>;
   previewTransit(goal: NedPose): Promise<Trajectory>;
+  /** The preview no longer answers what is drawn (the route or berth changed, a mission started). */
+  dropPreview(): void;
   startCrossing(berth: Berth): Promise<void>;
   abort(): Promise<void>;
 }
@@ -42,21 +44,36 @@ export class PlanPanel {
     };
     this.berthSelect.innerHTML = berths.map((b) => `<option value="${b.id}">${b.name}</option>`).join("");
 
+    const dropPreview = () => {
+      this.previewText.textContent = "";
+      actions.dropPreview();
+    };
     this.buttons.clear.onclick = () => route.clear();
-    this.buttons.waypoints.onclick = () => run(() => actions.startWaypoints(this.poses()));
+    this.buttons.waypoints.onclick = () => run(async () => {
+      await actions.startWaypoints(this.poses());
+      dropPreview();
+    });
     this.buttons.preview.onclick = () => run(async () => {
-      const goal = this.previewGoal();
-      this.previewText.textContent = "planning…";
+      const { pose, name } = this.previewGoal();
+      this.previewText.textContent = `planning to ${name}…`;
       try {
-        const plan = await actions.previewTransit(goal);
-        this.previewText.textContent =
-          `Preview: ${formatDuration(plan.duration_s)} · ${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
+        const plan = await actions.previewTransit(pose);
+        this.previewText.textContent = `Preview to ${name}: ${formatDuration(plan.duration_s)} · ` +
+          `${formatEnergy(plan.energy_wh)} · ${formatDistance(plan.length_m)}`;
       } catch (error) {
         this.previewText.textContent = "";
         throw error;
       }
     });
-    this.buttons.crossing.onclick = () => run(() => actions.startCrossing(this.selectedBerth()));
+    this.buttons.crossing.onclick = () => run(async () => {
+      await actions.startCrossing(this.selectedBerth());
+      dropPreview();
+    });
+    // A preview with no route went to the berth picked: another berth makes it stale.
+    this.berthSelect.onchange = () => {
+      if (!route.waypoints.length) dropPreview();
+    };
+    route.onChange(dropPreview);
     this.buttons.abort.onclick = () => run(() => actions.abort());
     this.list.addEventListener("click", (event) => {
       const index = (event.target as HTMLElement).closest<HTMLElement>("[data-delete]")?.dataset.delete;
@@ -109,10 +126,15 @@ export class PlanPanel {
     return routePoses(this.vessel()!, this.route.waypoints);
   }
 
-  /** The preview goes to the route's last waypoint, or to the berth picked when there is no route. */
-  private previewGoal(): NedPose {
+  /**
+   * The preview goes straight from the vessel to the route's last waypoint (a mission plans leg by
+   * leg), or to the berth picked when there is no route; `name` says which, as the answer will.
+   */
+  private previewGoal(): { pose: NedPose; name: string } {
     const poses = this.vessel() ? this.poses() : [];
-    return poses.length ? poses[poses.length - 1] : this.selectedBerth();
+    if (poses.length) return { pose: poses[poses.length - 1], name: `WP${poses.length}` };
+    const berth = this.selectedBerth();
+    return { pose: berth, name: berth.name };
   }
 
   private selectedBerth(): Berth {
