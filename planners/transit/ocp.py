@@ -15,18 +15,12 @@ Bounds (Paper F Table 2): u in [0, 2.5] m/s, |v| <= 1.5 m/s, |r| <= 5 deg/s, X i
 from __future__ import annotations
 
 import math
-import os
 import threading
 import time
 from dataclasses import dataclass
 from functools import cache
 
-# Ipopt's MUMPS calls the OpenBLAS bundled with casadi, which reads this when the first solver loads it.
-# Its threads speed nothing up on these small blocks, but spin: on 2 shared cores a solve took 1.5x the
-# CPU and 1.9x the wall time of a one-thread solve (transit 1, 82 iterations). A caller's setting wins.
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-
-import casadi as ca  # noqa: E402  (after the thread count)
+import casadi as ca
 import numpy as np
 
 from planners.collocation import collocation_coefficients
