@@ -50,12 +50,21 @@ export function holdS(timeScale: number | "max"): number {
   return timeScale === "max" ? MANUAL_HOLD_WALL_S : MANUAL_HOLD_WALL_S * timeScale;
 }
 
+/**
+ * Axes to forces, scaled down as a whole into what the two azimuth thrusters can give. With
+ * 500 N each at 1.8 m fore and aft (vessel/params.yaml), surge x, sway y and yaw n as fractions of
+ * MANUAL_MAX are allocatable while x^2 + (|y| + |n|)^2 <= 1 (each pod gives (x, y +- n) x 500 N).
+ * Past that, the allocation keeps yaw, then sway, and drops surge (control/allocation.py): W with
+ * D went sideways only, W with E only spun. Scaled, the vessel goes where the operator pushes.
+ */
 export function manualCommand(axes: Axes, hold_s: number): ManualCommand {
   const clamp = (x: number) => Math.max(-1, Math.min(1, x));
+  const [x, y, n] = [clamp(axes.surge), clamp(axes.sway), clamp(axes.yaw)];
+  const scale = 1 / Math.max(1, Math.hypot(x, Math.abs(y) + Math.abs(n)));
   return {
-    surge_n: clamp(axes.surge) * MANUAL_MAX.surge_n,
-    sway_n: clamp(axes.sway) * MANUAL_MAX.sway_n,
-    yaw_nm: clamp(axes.yaw) * MANUAL_MAX.yaw_nm,
+    surge_n: x * scale * MANUAL_MAX.surge_n,
+    sway_n: y * scale * MANUAL_MAX.sway_n,
+    yaw_nm: n * scale * MANUAL_MAX.yaw_nm,
     hold_s,
   };
 }
