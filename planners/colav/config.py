@@ -39,6 +39,13 @@ def seconds(paper_s: float) -> float:
 MAX_SPEED = 2.5
 """m/s, the fastest plan either layer makes: milliAmpere's top transit speed (issue 10: 1-2.5 m/s)."""
 
+RULE_8_COURSE_CHANGE = math.radians(20.0)
+"""rad, Choice: the least course alteration a duty to act (HO, GW, EM) commits to, from the course it
+began on. COLREGs Rule 8(b): an alteration "large enough to be readily apparent", and "a succession of
+small alterations ... should be avoided"; Paper D §6.2 leaves its slow course changes to tuning. 5 deg
+above the evaluator's 15 (tests/utils/colreg_checks), for the DP's tracking: with the stiffer heading
+loop (control.config.DP_GAINS) the vessel turned 14 deg head-on and 11 deg being overtaken without it."""
+
 
 # ---- situation classifier (Paper D §4.2, Table 2)
 
@@ -87,6 +94,12 @@ class MidLevelConfig:
     k_gw: float = 40.0                       # Table 2
     alpha_gw: tuple[float, float] = (1.0 / metres(400.0), 1.0 / metres(500.0))  # 1/m, [α_x, α_y], Table 2
     y0_gw: float = metres(-500.0)            # m, Table 2
+    min_course_change: float = RULE_8_COURSE_CHANGE
+    min_course_step: int = 3
+    """Rule 8(b): the first plan of a HO or GW duty is at least min_course_change to starboard (Rules
+    14, 15) of the heading the duty began on by this step, 7.5 s (|r| <= chi_dot_max turns 45 deg in it);
+    later plans are free to come back. Choice: with Paper D's potentials alone the attenuated start of a
+    turn was the whole of it (§6.2's slow course change), 14 deg with the target 3 m to port."""
     k_so: float = 3.0                        # Table 2
     k_em: float = 3.0                        # Table 2
     k_xi: tuple[float, ...] = (0.1, 1.0, 10.0, 100.0, math.inf)  # homotopy, eq. (29), Table 2 (printed "K_s")
@@ -123,6 +136,9 @@ class ShortTermConfig:
     sample_s: float = 0.5                    # Choice: the candidates' time step
     course_changes: tuple[float, ...] = tuple(math.radians(d) for d in (-90, -60, -40, -25, -12, 0, 12, 25, 40, 60, 90))
     """rad, the course branches (BC-MPC's χ̈ samples, with exactly zero among them, Paper D §5). Choice."""
+    min_course_change: float = RULE_8_COURSE_CHANGE
+    """rad, Rule 8: while a duty to act lasts, the branches are laid about the course it began on and
+    those that would alter it by less than this, other than not at all, are left out."""
     speed_factors: tuple[float, ...] = (0.0, 0.5, 1.0, 1.35)
     """Fractions of the current reference speed (BC-MPC's U̇ samples, 1.0 = keep it). Choice."""
     turn_rate: float = math.radians(8.0)     # rad/s, how fast a branch turns. Choice, within milliAmpere's ability

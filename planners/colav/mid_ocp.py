@@ -5,7 +5,8 @@
 Decision vector w (eq. 18): poses η_0..N_p, kinematic velocities x_r = [u_r, r]_0..N_p−1, the Huber
 slacks ω_k, μ_k (eq. 21) and the homotopy slack ξ (eq. 29) of every target slot and step. Target slots
 are parameters: position and velocity now (predicted at constant velocity), whether its ellipse is a
-constraint (SF, OT, HO, GW; not SO or EM: §4.2) and whether its HO or GW potential applies. The
+constraint (SF, OT, HO, GW; not SO or EM: §4.2) and whether its HO or GW potential applies; and,
+switched on or off, the least heading at step cfg.min_course_step (Rule 8(b), not in Paper D). The
 ocean current of eq. (17b) is left out: the ferry's world has wind, not current, and the DP
 controller under the plan rejects it.
 """
@@ -28,13 +29,15 @@ SLOT = 8
 @dataclass(frozen=True)
 class MidParams:
     """One problem instance: the measured pose, the speed it starts from, the relative reference
-    p̄_d,1..N_p (eq. 16), the target slots and the stand-on weight K_SO |O_SO| + K_EM |O_EM|."""
+    p̄_d,1..N_p (eq. 16), the target slots, the stand-on weight K_SO |O_SO| + K_EM |O_EM| and the
+    least heading at step cfg.min_course_step (Rule 8), None for none."""
 
     eta0: np.ndarray        # (3,)
     speed0: float           # m/s
     reference: np.ndarray   # (N_p, 2)
     slots: np.ndarray       # (max_targets, SLOT)
     stand_on_weight: float
+    min_heading: float | None = None
 
 
 @dataclass(frozen=True)
@@ -72,6 +75,7 @@ class MidLevelOCP:
         ref = ca.SX.sym("ref", 2, N)
         slots = ca.SX.sym("slots", SLOT, M)
         stand_on, k_xi = ca.SX.sym("stand_on"), ca.SX.sym("k_xi")
+        rule_8, min_heading = ca.SX.sym("rule_8"), ca.SX.sym("min_heading")
 
         # ---- dynamics: η̇ = R(ψ) x_r (eq. 17b), RK4 multiple shooting
         def f(eta, x_r):
@@ -105,14 +109,15 @@ class MidLevelOCP:
                                                                chi_o, cfg.ellipse_eps) - xi[i, k - 1])      # eqs. (31), (32)
         phi_xi = k_xi * ca.sum1(ca.sum2(xi))                                                          # eq. (29)
 
-        # ---- constraints: Huber lifting (eq. 21), moving obstacles (eq. 32)
+        # ---- constraints: Huber lifting (eq. 21), moving obstacles (eq. 32), Rule 8's least turn (switched by rule_8)
         error = ca.vertcat(north[1:], east[1:]) - ref
         huber_rows = [error - omega - mu, -error - omega - mu]
+        turn_row = rule_8 * (min_heading - psi[cfg.min_course_step])
 
         self._w = ca.veccat(X, U, omega, mu, xi)
-        self._p = ca.veccat(eta0, speed0, ref, slots, stand_on, k_xi)
+        self._p = ca.veccat(eta0, speed0, ref, slots, stand_on, k_xi, rule_8, min_heading)
         g_eq = ca.veccat(*shooting)
-        g_in = ca.veccat(*huber_rows, *obstacle_rows)
+        g_in = ca.veccat(*huber_rows, *obstacle_rows, turn_row)
         self._n_eq, self._n_in = g_eq.numel(), g_in.numel()
         nlp = {"x": self._w, "p": self._p, "f": phi_p + phi_c + phi_so + phi_colregs + phi_xi, "g": ca.vertcat(g_eq, g_in)}
         options = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
@@ -154,7 +159,8 @@ class MidLevelOCP:
         primal guess otherwise."""
         N = self.cfg.steps
         p = np.concatenate([params.eta0, [params.speed0], params.reference.ravel(),
-                            params.slots.ravel(), [params.stand_on_weight, 0.0 if math.isinf(k_xi) else k_xi]])
+                            params.slots.ravel(), [params.stand_on_weight, 0.0 if math.isinf(k_xi) else k_xi],
+                            [0.0, 0.0] if params.min_heading is None else [1.0, params.min_heading]])
         ubw = self._ubw.copy()
         if math.isinf(k_xi):
             ubw[self._xi_slice] = 0.0

@@ -5,7 +5,8 @@
 Each iteration fills the NLP's target slots from the COLREGs situations (SO and EM dropped from the
 constraints and weighed as a stand-on cost instead, HO and GW given their potentials), then runs the
 homotopy K_ξ = 0.1 ... ∞ (§4.5), the first step warm from the previous iteration's solution shifted
-to now, every later one warm from the step before. A failed iteration keeps the previous plan in use
+to now, every later one warm from the step before. The first plan of a HO or GW duty turns at least
+cfg.min_course_change to starboard (Rule 8(b)). A failed iteration keeps the previous plan in use
 (reference §1.3 step 7) and says so in its status. Pure: no clock, no I/O.
 """
 
@@ -70,6 +71,8 @@ class MidLevelMPC:
         self._solution: MidSolution | None = None
         self._solved_at = -math.inf
         self._states: dict[str, Situation] = {}
+        self._duty_heading: float | None = None  # the heading a HO or GW duty began on
+        self._turned = False                     # and a plan of it has turned by Rule 8's least change
 
     @property
     def offsets(self) -> np.ndarray:
@@ -84,7 +87,9 @@ class MidLevelMPC:
         eta, nu = np.asarray(eta, float), np.asarray(nu, float)
         eta0 = self._continuous(now, eta)
         slots, stand_on = target_slots(situations, targets, eta[:2], self.cfg)
-        params = MidParams(eta0, float(np.hypot(nu[0], nu[1])), np.asarray(reference, float), slots, stand_on)
+        min_heading = self._rule_8(situations, eta0[2])
+        params = MidParams(eta0, float(np.hypot(nu[0], nu[1])), np.asarray(reference, float), slots, stand_on,
+                           min_heading)
         w, previous = self._warm(now, params), None
         states = {s.id: s.situation for s in situations}
         steady = self._solution is not None and states == self._states
@@ -102,10 +107,22 @@ class MidLevelMPC:
             return PlanResult(status, self.trajectory, solution.cost, solve_times=times,
                               message=f"The mid-level NLP failed ({solution.return_status}); the previous plan stays in use.")
         self._solution, self._solved_at, self._states = solution, now, states
+        self._turned = self._turned or min_heading is not None
         x_r = np.vstack([solution.x_r, solution.x_r[-1]])
         e = solution.eta
         self.trajectory = kinematic_trajectory(now + self.offsets, e[:, 0], e[:, 1], e[:, 2], x_r[:, 0], x_r[:, 1])
         return PlanResult(PlanStatus.EXACT, self.trajectory, solution.cost, solve_times=times)
+
+    def _rule_8(self, situations: tuple[TargetSituation, ...], heading: float) -> float | None:
+        """Rule 8(b), "large enough to be readily apparent": the least heading the plan reaches by
+        step cfg.min_course_step, to starboard (Rules 14, 15) of the one the HO or GW duty began on,
+        until a plan has done so; None without such a duty or once it has."""
+        if not any(s.situation in (Situation.HEAD_ON, Situation.GIVE_WAY) for s in situations):
+            self._duty_heading, self._turned = None, False
+            return None
+        if self._duty_heading is None:
+            self._duty_heading = heading
+        return None if self._turned else self._duty_heading + self.cfg.min_course_change
 
     def _continuous(self, now: float, eta: np.ndarray) -> np.ndarray:
         """The measured heading unwrapped next to the plan's, so the warm start holds."""

@@ -7,8 +7,9 @@ The candidates branch from the reference the controller is tracking now (course,
 continuity), at the vessel's position: every course change of cfg.course_changes (zero among them)
 with every speed of cfg.speed_factors (of the mid-level plan's speed), each turning and changing speed
 at a fixed rate and then holding; plus the mid-level plan itself (§5's extra "desired acceleration"
-sample). Each costs (eq. 37) alignment with the mid-level plan, intrusion into a COLREGs-shaped domain
-about each target it must keep clear of (smaller astern and on the target's port side), a prohibitive
+sample). While a duty to act lasts (HO, GW, EM) the course changes count from the course it began
+on, and only those of none or at least cfg.min_course_change are branched (Rule 8(b)). Each costs
+(eq. 37) alignment with the mid-level plan, intrusion into a COLREGs-shaped domain about each target it must keep clear of (smaller astern and on the target's port side), a prohibitive
 but graded cost inside the safety radius, a transitional cost against changing the last choice, and a
 cost on port turns while a crossing or head-on target is about (Rules 14, 15), and in a stand-on
 emergency one as high as a collision on port turns (Rule 17(c)) with the same per-rad cost on
@@ -44,7 +45,7 @@ def rule_17c(s: TargetSituation) -> bool:
 class Choice:
     trajectory: Trajectory
     follows_mid: bool        # the mid-level plan won
-    course_change: float     # rad, of the winning branch (0 for the mid-level plan)
+    course_change: float     # rad, of the winning branch, from the duty's first course in one (0 for the mid-level plan)
     speed: float             # m/s, the branch's final speed
     cost: float
     clearance: float         # m, its least predicted centre distance to a target kept clear of
@@ -70,14 +71,17 @@ class ShortTermLayer:
             shapely.prepare(self._water)
         self.tau = np.arange(0.0, cfg.horizon_s + cfg.sample_s / 2, cfg.sample_s)
         self._previous: tuple[float, float] | None = None  # the last branch's final course and speed
+        self._duty_course: float | None = None  # the reference's course when the duty to act began
 
     def choose(self, now: float, eta, start: Start, mid: Trajectory, targets: tuple[TargetTrack, ...],
                situations: tuple[TargetSituation, ...]) -> Choice:
         cfg, tau = self.cfg, self.tau
         mid_speed = float(np.hypot(*mid.sample(now).nu[:2]))
-        dchi, speeds = np.meshgrid(cfg.course_changes, np.clip(np.array(cfg.speed_factors) * mid_speed, 0.0, cfg.max_speed))
+        base, courses = self._course_branches(start, situations)
+        dchi, speeds = np.meshgrid(courses, np.clip(np.array(cfg.speed_factors) * mid_speed, 0.0, cfg.max_speed))
         dchi, speeds = dchi.ravel(), speeds.ravel()
-        chi = start.course + np.sign(dchi)[:, None] * np.minimum(cfg.turn_rate * tau, np.abs(dchi)[:, None])
+        turn = wrap_angle(base + dchi - start.course)
+        chi = start.course + np.sign(turn)[:, None] * np.minimum(cfg.turn_rate * tau, np.abs(turn)[:, None])
         gap = (speeds - start.speed)[:, None]
         U = start.speed + np.sign(gap) * np.minimum(cfg.acceleration * tau, np.abs(gap))
         step = 0.5 * (U[:, 1:] + U[:, :-1]) * cfg.sample_s
@@ -113,6 +117,19 @@ class ShortTermLayer:
         b = best - 1
         trajectory = kinematic_trajectory(now + tau, north[b], east[b], chi[b], U[b], np.gradient(chi[b], tau))
         return Choice(trajectory, False, float(dchi[b]), float(speeds[b]), float(cost[best]), float(clearance[best]))
+
+    def _course_branches(self, start: Start, situations: tuple[TargetSituation, ...]) -> tuple[float, np.ndarray]:
+        """The course the branches' changes are counted from, and the changes. Rule 8(b): while a duty
+        to act lasts, from the course it began on, by none or at least cfg.min_course_change, so a
+        manoeuvre, replanned every period, is not cut short at a few degrees; otherwise from the
+        reference's course now (Paper D §5's continuity)."""
+        courses = np.asarray(self.cfg.course_changes)
+        if not any(s.situation.acts for s in situations):
+            self._duty_course = None
+            return start.course, courses
+        if self._duty_course is None:
+            self._duty_course = start.course
+        return self._duty_course, courses[(courses == 0.0) | (np.abs(courses) >= self.cfg.min_course_change)]
 
     def _avoidance(self, now: float, paths: np.ndarray, targets: tuple[TargetTrack, ...],
                    situations: tuple[TargetSituation, ...]) -> tuple[np.ndarray, np.ndarray]:

@@ -73,6 +73,12 @@ class Situation(enum.Enum):
         return self in (Situation.STAND_ON, Situation.OVERTAKEN)
 
     @property
+    def acts(self) -> bool:
+        """Ownship takes action, which Rule 8(b) wants readily apparent: HO (Rule 14), GW (Rules 15-16)
+        and EM (Rule 17(b)). Overtaking keeps clear by the ellipse, with no manoeuvre asked of it."""
+        return self in (Situation.HEAD_ON, Situation.GIVE_WAY, Situation.EMERGENCY)
+
+    @property
     def unconstrained(self) -> bool:
         """The mid-level drops the target from its constraints and weighs a stand-on cost instead
         (Paper D §4.2: SO and EM), leaving an emergency to the short-term layer."""

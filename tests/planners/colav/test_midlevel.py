@@ -111,3 +111,25 @@ def test_the_homotopy_stops_early_once_no_slack_is_used(nominal, monkeypatch):
     monkeypatch.setattr(mpc.ocp, "solve", lambda params, k_xi, w0, warm=None: steps.append(k_xi) or solve(params, k_xi, w0, warm))
     _plan(mpc, nominal, TargetTrack("ho", 150.0, -40.0, math.pi, 1.5))  # head-on but passing 40 m to port
     assert steps == [mpc.cfg.k_xi[0], math.inf]
+
+
+def test_the_first_plan_of_a_head_on_duty_turns_by_rule_8s_least_change_and_the_next_is_free(nominal, monkeypatch):
+    """Rule 8(b): with the target 3 m to port Paper D's potentials alone planned a 14 deg turn."""
+    cfg = MidLevelConfig()
+    mpc = MidLevelMPC(cfg)
+    heads = []
+    solve = mpc.ocp.solve
+    monkeypatch.setattr(mpc.ocp, "solve", lambda params, k_xi, w0, warm=None: heads.append(params.min_heading)
+                        or solve(params, k_xi, w0, warm))
+    target = replace(HEAD_ON, east=-3.0)
+    first, _ = _plan(mpc, nominal, target)
+    assert first.status is PlanStatus.EXACT
+    assert first.trajectory.eta[cfg.min_course_step, 2] >= cfg.min_course_change - 1e-6
+    assert set(heads) == {cfg.min_course_change}
+    heads.clear()
+    point = first.trajectory.sample(15.0)
+    _plan(mpc, nominal, replace(target, north=target.north - 22.5), now=15.0, eta=point.eta)
+    assert heads and set(heads) == {None}
+    free = MidLevelMPC(replace(cfg, min_course_change=-math.pi))  # a bound that never binds: Paper D's plan
+    unbound, _ = _plan(free, nominal, target)
+    assert np.max(unbound.trajectory.eta[:, 2]) < cfg.min_course_change

@@ -40,17 +40,7 @@ CHECKS = {
 }
 
 
-SHORT_OF_RULE_8 = pytest.mark.xfail(strict=True, reason=(
-    "Rule 8: since the DP's heading gains are scheduled on speed (control.config.DP_GAINS) the vessel "
-    "follows these manoeuvres without Paper E's heading overshoot, and their course change (14 deg head-on "
-    "with the target to port, 11 deg being overtaken) falls short of the evaluator's 15 deg; with Paper E's "
-    "gains the overshoot (being overtaken: a 91 deg yaw excursion) made them look readily observable. "
-    "The manoeuvres themselves need to be larger (planners/colav)."))
-
-
-@pytest.mark.parametrize("scenario", [
-    pytest.param(s, marks=SHORT_OF_RULE_8) if s.name in ("head-on, target 3 m to port", "being overtaken") else s
-    for s in SUITE], ids=[s.name for s in SUITE])
+@pytest.mark.parametrize("scenario", SUITE, ids=[s.name for s in SUITE])
 def test_scenario_is_collision_free_and_colregs_compliant(scenario):
     cfg = ColavConfig()
     result = run(scenario, cfg)
