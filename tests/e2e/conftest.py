@@ -60,7 +60,8 @@ class Backend:
         return self.api.get(f"/maps/{self.map_id()}", params={"frame": "ned"}).raise_for_status().json()
 
 
-@pytest.fixture(scope="session")
+# Package scope: the server's simulator runs at TIME_SCALE until torn down, and would slow every later test.
+@pytest.fixture(scope="package")
 def backend(tmp_path_factory):
     if not (ROOT / "frontend" / "dist" / "index.html").exists():
         pytest.fail("The console is not built: `make test` builds it (cd frontend && npm ci && npm run build).")
@@ -83,7 +84,7 @@ def backend(tmp_path_factory):
         yield server
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def browser():
     ARTIFACTS.mkdir(exist_ok=True)
     with sync_playwright() as playwright:
