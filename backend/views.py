@@ -11,6 +11,7 @@ from backend.telemetry import Telemetry
 from bus.messages import TargetState, Wind
 from maps.geodesy import ned_to_wgs84
 from maps.harbour import HarbourMap
+from missions.guards import within
 from missions.mission import Mission
 from missions.runner import MissionRunner
 from planners.convex_set import ConvexSet
@@ -48,6 +49,25 @@ def mission_ref(mission: Mission | None) -> MissionRef | None:
     return None if mission is None else MissionRef(id=mission.id, state=mission.state)
 
 
+def plan_eta_s(mission: Mission) -> float | None:
+    """Sim seconds from the mission's instant until its plan stays within the phase guard's goal and
+    tolerance (missions.guards.within), or reaches its end. A transit plan comes to rest at its last
+    sample; a docking plan has a fixed horizon (120 s) and spends its last minute or so creeping the
+    final centimetres, and a vessel held at the undock pose while its transit is planned is re-planned
+    a horizon ahead each second: their last samples overstate the time left by as much."""
+    plan, guard = mission.plan, mission.guard
+    if plan is None:
+        return None
+    def there(k: int) -> bool:
+        return guard is not None and within(guard.goal, guard.tolerance, plan.eta[k], plan.nu[k])
+
+    arrives = len(plan.t) - 1  # from the end back: a transit plan is there at its last sample only
+    if there(arrives):
+        while arrives > 0 and there(arrives - 1):
+            arrives -= 1
+    return max(0.0, float(plan.t[arrives]) - mission.plan_offset_s - mission.ctx.now)
+
+
 def mission_public(mission: Mission, runner: MissionRunner) -> MissionPublic:
     metrics, plan = runner.metrics(mission.id), mission.plan
     return MissionPublic(
@@ -56,7 +76,8 @@ def mission_public(mission: Mission, runner: MissionRunner) -> MissionPublic:
         history=[HistoryEntryPublic(state=e.state, entered_t=e.entered_t, left_t=e.left_t) for e in mission.history],
         plan=None if plan is None else trajectory_public(plan, "exact", offset_s=mission.plan_offset_s),
         metrics=MissionMetrics(elapsed_s=metrics.elapsed_s, distance_m=metrics.distance_m, energy_wh=metrics.energy_wh,
-                               min_clearance_m=None if math.isinf(metrics.min_clearance_m) else metrics.min_clearance_m),
+                               min_clearance_m=None if math.isinf(metrics.min_clearance_m) else metrics.min_clearance_m,
+                               eta_s=plan_eta_s(mission)),
         error=mission.error)
 
 

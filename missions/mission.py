@@ -94,6 +94,11 @@ class Mission:
         return getattr(self.active.get("phase"), "trajectory", None)
 
     @property
+    def guard(self):
+        """The at-rest guard the phase now running ends on (missions.guards.AtRest), if any."""
+        return getattr(self.active.get("phase"), "guard", None)
+
+    @property
     def plan_offset_s(self) -> float:
         """The plan's time less bus time: a transit plan keeps its planner's clock (from 0, and a
         pause shifts it), a docking plan is stamped on the bus clock (0)."""

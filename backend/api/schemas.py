@@ -215,6 +215,9 @@ class MissionMetrics(Schema):
     distance_m: float
     energy_wh: float = Field(description="thrusters' mechanical work |nu|^T |tau| (Paper F eq. 12)")
     min_clearance_m: float | None = Field(description="hull to land; null before the first navigation")
+    eta_s: float | None = Field(None, description="sim seconds until the plan in use has the vessel where its phase "
+                                                  "ends (at rest at the phase's goal, within its guard's tolerance); "
+                                                  "null without a plan")
 
 
 class MissionPublic(Schema):

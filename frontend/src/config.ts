@@ -18,12 +18,6 @@ export const TRACK_STEP_M = 0.5;
  */
 export const TRACK_JUMP_M = 20;
 export const TRACK_JUMP_SPEED_M_S = 5;
-/**
- * Choice: a plan has arrived where it stays within this of its last pose, m and deg: the Dock
- * guard's tolerance (missions/config.py DOCKED), the tightest a phase ends on.
- */
-export const PLAN_ARRIVED_M = 0.2;
-export const PLAN_ARRIVED_DEG = 2;
 /** Choice: traffic course vectors show where a target is in this many seconds. */
 export const COURSE_VECTOR_S = 60;
 /** Choice: the velocity plots show the last 2 minutes. */

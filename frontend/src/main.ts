@@ -159,7 +159,7 @@ async function main(): Promise<void> {
   }, run);
 
   const showMission = (mission: Mission) => {
-    missionPanel.show(mission, latest?.t ?? null);
+    missionPanel.show(mission);
     plans.showActive(mission.plan?.points ?? []);
     // While it sails the route, the route shows the waypoints reached; once it ends, a plan again.
     if (mission.id === routeMission) {

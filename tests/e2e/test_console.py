@@ -230,6 +230,11 @@ def test_crossing_started_from_the_berth_picker_advances_the_state_panel(console
     destination = berths[-1]
     console.locator("select[name=berth]").select_option(destination["id"])
     console.get_by_role("button", name="Start crossing").click()
+    # What the console says about it stands over the map, clear of the mission panel it is about.
+    notice = console.locator("#notice")
+    expect(notice).to_contain_text("started")
+    box, sidebar = notice.bounding_box(), console.locator("aside.sidebar").bounding_box()
+    assert box["x"] + box["width"] <= sidebar["x"]
     # The crossing plans its transit while it undocks (Paper H): the panel lights the planning
     # state, then the phase row moves on from Ready through Undock.
     expect(console.locator(".planning .state[data-state=PlanTransit]")).to_have_class(re.compile("active|done"))

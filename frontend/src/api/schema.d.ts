@@ -698,6 +698,11 @@ export interface components {
              */
             energy_wh: number;
             /**
+             * Eta S
+             * @description sim seconds until the plan in use has the vessel where its phase ends (at rest at the phase's goal, within its guard's tolerance); null without a plan
+             */
+            eta_s?: number | null;
+            /**
              * Min Clearance M
              * @description hull to land; null before the first navigation
              */

@@ -35,7 +35,8 @@ def test_create_crossing(api, operator):
     mission = response.json()
     assert mission["state"] == "Ready" and mission["active_states"] == ["Ready"] and mission["kind"] == "crossing"
     assert mission["plan"] is None and mission["error"] is None
-    assert mission["metrics"] == {"elapsed_s": 0.0, "distance_m": 0.0, "energy_wh": 0.0, "min_clearance_m": None}
+    assert mission["metrics"] == {"elapsed_s": 0.0, "distance_m": 0.0, "energy_wh": 0.0, "min_clearance_m": None,
+                                  "eta_s": None}
 
 
 def test_create_waypoints_and_to_berth(api, operator, observer):
