@@ -82,7 +82,12 @@ WIND_NUDGE_MS = (1e-6, 0.0)
 MAX_HALF_PLANES = 12                      # m_k <= 12, Paper F §IV-A
 STEP_S = 1.0                              # h*, Paper F §IV-B; N = floor(t_f*/h*) + 1
 COLLOCATION_DEGREE = 3                    # Legendre points per interval, Paper F §IV-B
-MU_INIT_WARM = 1e-6                       # Ipopt mu_init for a warm start, Paper F §IV-B
+MU_INIT_WARM = 1e-6                       # Ipopt mu_init for a warm start, Paper F §IV-B (the Paper C baseline's)
+MU_INIT_PATH = 1e-4
+"""Choice, not Paper F's 1e-6: Ipopt's mu_init for Paper F's pipeline, whose guess is the search's path at
+rest (warm_start.straightened). Measured (quiet machine, OCP s): Paper H legs 9.9 and 9.9 with the full
+straightened state at 1e-6, 7.0 and 5.6 with the path at Ipopt's default, 6.4 and 9.3 with the path at
+1e-4; Brattøra's and Ravnkloa's to_berth legs (105-140 s) 12.8, 29.5, 12.3 -> 4.4, 2.4, 4.6 -> 1.8, 1.9, 1.3."""
 INTERVAL_CLASSES = (50, 100, 150, 200, 250, 300, 350, 400, 450, 500, 600, 700, 800, 1000, 1200)
 """Choice: the fixed interval counts a stage-2 solver is built for. A plan takes the smallest class with
 N >= floor(t_f*/h*) + 1 (so h = t_f/N <= h*); each class is built once (about 10 s of CPU at N = 500,

@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 
 from planners.transit.clearance import clearance_raster
-from planners.transit.config import (COLLOCATION_DEGREE, INTERVAL_CLASSES, MU_INIT_WARM, OUTPUT_STEP_S,
+from planners.transit.config import (COLLOCATION_DEGREE, INTERVAL_CLASSES, MU_INIT_PATH, MU_INIT_WARM, OUTPUT_STEP_S,
                                      PAPER_C_RK4_STEPS, STEP_S)
 from planners.transit.corridor import corridor, half_planes
 from planners.transit.ocp import OCPInput, sample_solution, transit_ocp
@@ -84,11 +84,11 @@ def plan_transit(problem: TransitProblem, *, deadline_s: float = math.inf,
     # ---- stage 2: the OCP in the corridor about the warm start
     A_n, A_e, b = half_planes(corridor(problem.harbour, X_guess[:2].T), problem.clearance_m)
     if pipeline is Pipeline.PAPER_F:
-        X_guess, U_guess = straightened(X_guess, (A_n, A_e, b), tf_guess / N, problem.wind_ne)
+        X_guess, U_guess = straightened(X_guess, (A_n, A_e, b), tf_guess / N)
     elif pipeline is Pipeline.COLD:
         X_guess, U_guess = straight_line(start, goal, N, tf_guess)
     method = Collocation(COLLOCATION_DEGREE) if pipeline is not Pipeline.PAPER_C else MultipleShooting(PAPER_C_RK4_STEPS)
-    ocp = transit_ocp(N, method, None if pipeline is Pipeline.COLD else MU_INIT_WARM)
+    ocp = transit_ocp(N, method, {Pipeline.PAPER_F: MU_INIT_PATH, Pipeline.COLD: None, Pipeline.PAPER_C: MU_INIT_WARM}[pipeline])
     psi_goal = X_guess[2, -1] + wrap_angle(goal[2] - X_guess[2, -1])
     progress(f"stage 2, {type(method).__name__} OCP")
     out = ocp.solve(OCPInput(

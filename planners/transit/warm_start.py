@@ -2,7 +2,7 @@
 (Paper F leaves open how the guess, cruising at U_nom, meets the OCP's zero end velocities, §IV-B).
 
     ramped(t, x, tau, moving) -> (t, x, tau)
-    straightened(X, half_planes, h, wind_ne) -> (X, U)       on the OCP's grid, inside the corridor
+    straightened(X, half_planes, h) -> (X, U)       the path on the OCP's grid, inside the corridor
 
 `ramped`: the motion between the turns at rest, `moving` = (t_a, t_b), is retimed along its own path:
 the speed ramps from rest at U_nom/RAMP_S, cruises and ramps down to rest, in the search's time; a leg
@@ -13,9 +13,10 @@ follows the path's curvature; the surge force is the one that holds and accelera
 `straightened`: the primitives' chain zigzags between the 15° heading bins about the straight course
 that the OCP ends up on, so the guess's positions are smoothed along the path over SMOOTHING_M and, point by point,
 pulled back towards the search's point until inside that point's corridor region; the heading turns
-with the smoothed course, the velocities are the ones that move along it, and the forces the ones
-that the vessel's own equations need for them. The OCP then starts nearer the optimum (fewer Ipopt
-iterations) and with almost no dynamics residual, as Paper F's μ_init = 1e-6 assumes.
+with the smoothed course. The guess is that path alone, at rest (ν = 0, τ = 0): measured on Brattøra's
+Paper H legs and three to_berth legs, it converges at least as fast as the path with the velocities
+and forces that move along it, and several times faster on legs of 100-140 m (planners.transit.config
+MU_INIT_PATH).
 """
 
 from __future__ import annotations
@@ -26,9 +27,9 @@ import numpy as np
 
 from planners.transit.config import BOUNDS, MOVING_MS, RAMP_S, SMOOTHING_M, SMOOTHING_STEP_M
 from vessel.angles import wrap_angle
-from vessel.kinetics import coriolis, damping, mass_matrix
+from vessel.kinetics import damping
 from vessel.params import PARAMS
-from vessel.wind import wind_load
+
 
 def ramped(t: np.ndarray, x: np.ndarray, tau: np.ndarray, moving: tuple[float, float]):
     t_a, t_b = moving
@@ -63,7 +64,7 @@ def ramped(t: np.ndarray, x: np.ndarray, tau: np.ndarray, moving: tuple[float, f
             np.concatenate([x[before], new, x[after]]), np.concatenate([tau[before], new_tau, tau[after]]))
 
 
-def straightened(X: np.ndarray, half_planes: tuple, h: float, wind_ne) -> tuple[np.ndarray, np.ndarray]:
+def straightened(X: np.ndarray, half_planes: tuple, h: float) -> tuple[np.ndarray, np.ndarray]:
     """X (6, N+1) the resampled guess, half_planes (A_north, A_east, b) its corridor (b already shrunk
     by r_c), h the interval: the guess's states (6, N+1) and forces (3, N), see the module's docstring."""
     raw = X[:2]
@@ -74,11 +75,7 @@ def straightened(X: np.ndarray, half_planes: tuple, h: float, wind_ne) -> tuple[
     moving = (np.hypot(*velocity) > MOVING_MS) & (np.hypot(*raw_velocity) > MOVING_MS)
     turn = wrap_angle(np.arctan2(velocity[1], velocity[0]) - np.arctan2(raw_velocity[1], raw_velocity[0]))
     psi = X[2] + np.where(moving, turn, 0.0)
-    c, s = np.cos(psi), np.sin(psi)
-    out = np.vstack([smooth, psi, c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1],
-                     np.gradient(psi, h)])
-    out[3:, [0, -1]] = 0.0
-    return out, _forces(out, h, wind_ne)
+    return np.vstack([smooth, psi, np.zeros((3, X.shape[1]))]), np.zeros((3, X.shape[1] - 1))
 
 
 def _smoothed(p: np.ndarray) -> np.ndarray:
@@ -103,14 +100,3 @@ def _fraction_inside(raw: np.ndarray, new: np.ndarray, A_north, A_east, b) -> np
     rate = A_north * (new[0] - raw[0]) + A_east * (new[1] - raw[1])
     limit = np.divide(slack, rate, out=np.full_like(rate, np.inf), where=rate > 1e-12)
     return np.clip(limit.min(axis=0), 0.0, 1.0)
-
-
-def _forces(x: np.ndarray, h: float, wind_ne) -> np.ndarray:
-    """tau = M nu_dot + C(nu) nu + D(nu) nu - tau_wind (thesis eq. 2.3) at the interval starts (3, N),
-    within the force bounds (Paper F Table 2)."""
-    nu, M = x[3:].T, mass_matrix()
-    nu_dot = np.gradient(nu, h, axis=0)
-    tau = np.array([M @ a + coriolis(v) @ v + damping(v) @ v - wind_load(v, psi, wind_ne)
-                    for v, a, psi in zip(nu[:-1], nu_dot[:-1], x[2, :-1])]).T
-    b = BOUNDS
-    return np.clip(tau, [[b.X_min], [-b.Y_max], [-b.N_max]], [[b.X_max], [b.Y_max], [b.N_max]])
