@@ -222,7 +222,7 @@ class DockingPhase(Phase):
             self.convex_set = self.session.convex_set
             return Step(trigger="solved" if first else None)
         self.failures += 1
-        reason = f"{self.name}: the docking planner failed ({result.status.value}: {result.message or 'no plan'})"
+        reason = f"{self.name}: the docking planner failed ({_quoted(result, 'no plan')})"
         if result.status is PlanStatus.INVALID_START or self.failures >= config.DOCKING_FAILURES_MAX:
             return Step(trigger="fail", reason=reason + ".")
         return Step(event=reason + "; keeping the previous plan.")
@@ -284,7 +284,7 @@ class PlanTransit(Phase):
         if result:
             ctx.plans[self.leg.state] = result.trajectory
             return Step(trigger="planned")
-        reason = f"{self.name}: the transit planner failed ({result.status.value}: {result.message or 'no plan'})"
+        reason = f"{self.name}: the transit planner failed ({_quoted(result, 'no plan')})"
         if result.status in TRANSIENT and self.attempts <= config.TRANSIT_RETRIES:
             self._submit(ctx)
             return Step(event=reason + "; trying once more.")
@@ -375,8 +375,7 @@ class Transit(Phase):
         """A colav step's result (a PlanResult without a trajectory if it crashed or timed out)."""
         if result.trajectory is None:
             self.failures += 1
-            reason = (f"{self.name}: the collision avoidance failed ({result.status.value}: "
-                      f"{result.message or 'no manoeuvre'})")
+            reason = f"{self.name}: the collision avoidance failed ({_quoted(result, 'no manoeuvre')})"
             if self.failures >= config.COLAV_FAILURES_MAX:
                 return Step(trigger="fail", reason=reason + ".")
             return Step(event=reason + ("; keeping the last manoeuvre." if self.manoeuvre is not None
@@ -443,3 +442,8 @@ def phases_for(legs: tuple[Leg, ...]) -> dict[str, Phase]:
 
 def _next_is_transit(legs: tuple[Leg, ...]) -> bool:
     return len(legs) > 1 and legs[1].kind is LegKind.TRANSIT
+
+
+def _quoted(result: PlanResult, otherwise: str) -> str:
+    """A planner's status and sentence, to stand inside another sentence (without its full stop)."""
+    return f"{result.status.value}: {(result.message or otherwise).rstrip('.')}"

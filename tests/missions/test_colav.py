@@ -165,7 +165,7 @@ def test_a_collision_avoidance_that_keeps_failing_fails_the_transit_and_the_vess
     monkeypatch.setattr("missions.phases.ColavPlanner", _Crashing)
     harness, mission = _transit_with_traffic(brattora, harness_factory)
     harness.run_until(lambda: mission.terminal, limit_s=30.0, chunk_s=0.5)
-    reason = "Transit: the collision avoidance failed (crash: The planner raised RuntimeError: forced by the test.)"
+    reason = "Transit: the collision avoidance failed (crash: The planner raised RuntimeError: forced by the test)"
     assert harness.said("warning", reason + "; keeping to the plan.")  # nothing needed avoiding yet
     assert mission.state == "Failed" and mission.error == reason + "."
     assert harness.runner.mode(V) == "idle"
@@ -215,7 +215,7 @@ def test_a_collision_avoidance_that_does_not_answer_times_out_and_is_not_asked_a
     try:
         harness.run_for(20.0)
         assert harness.said("warning", "Transit: the collision avoidance failed (timeout: The colav planner did not "
-                                       "answer in time.); keeping to the plan.")
+                                       "answer in time); keeping to the plan.")
         assert _Hung.calls == 1 and mission.state == "Transit"  # the hung step is not asked again; the plan goes on
         assert harness.references[-1].t > harness.sim.t - 0.5
     finally:

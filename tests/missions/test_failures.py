@@ -27,7 +27,7 @@ def test_an_infeasible_transit_plan_fails_the_mission_and_the_vessel_holds(ravnk
     harness = harness_factory(ravnkloa, RIVER_START, fake_planners(ravnkloa, transit=transit))
     mission = started(harness)
     harness.run_until(lambda: mission.terminal, limit_s=60.0)
-    reason = "PlanTransit1: the transit planner failed (infeasible: Forced to fail by the test.)."
+    reason = "PlanTransit1: the transit planner failed (infeasible: Forced to fail by the test)."
     assert mission.state == "Failed" and mission.error == reason and len(transit.calls) == 1
     assert harness.said("error", reason)
     failed_t = mission.history[-1].entered_t
@@ -47,10 +47,10 @@ def test_a_transit_plan_that_times_out_is_asked_for_once_more_then_fails(ravnklo
     mission = started(harness)
     harness.run_until(lambda: mission.terminal, limit_s=60.0)
     assert len(transit.calls) == 1 + config.TRANSIT_RETRIES
-    assert harness.said("warning", "PlanTransit1: the transit planner failed (timeout: The search ran out of time.); "
+    assert harness.said("warning", "PlanTransit1: the transit planner failed (timeout: The search ran out of time); "
                                    "trying once more.")
     assert mission.state == "Failed"
-    assert mission.error == "PlanTransit1: the transit planner failed (timeout: The search ran out of time.)."
+    assert mission.error == "PlanTransit1: the transit planner failed (timeout: The search ran out of time)."
 
 
 def test_a_planner_that_never_answers_times_out_and_never_hangs(ravnkloa, harness_factory, monkeypatch):
@@ -66,7 +66,7 @@ def test_a_planner_that_never_answers_times_out_and_never_hangs(ravnkloa, harnes
     mission = started(harness)
     harness.run_until(lambda: mission.terminal, limit_s=60.0)
     assert mission.state == "Failed"
-    assert mission.error == "PlanTransit1: the transit planner failed (timeout: The transit planner did not answer in time.)."
+    assert mission.error == "PlanTransit1: the transit planner failed (timeout: The transit planner did not answer in time)."
 
 
 def drop_navigation(monkeypatch, since_t: float, for_s: float) -> None:
