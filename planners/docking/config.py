@@ -92,9 +92,14 @@ SOLVER_TIME_LIMIT_S = 5.0
 MAX_ITERATIONS = 1000
 """Choice: Ipopt's iteration limit for a cold start (its default is 3000)."""
 
-WARM_MAX_ITERATIONS = 40
-"""Choice: a warm start still unconverged after this many iterations (p50 is 3) is abandoned for a
-cold start (p50 about 15): one warm replan in 150 took 414 iterations, 5 s."""
+WARM_MAX_ITERATIONS = 20
+"""Choice: a warm start still unconverged after this many iterations (p50 3-5, the most that converged
+in bench.docking 16) is abandoned for a start from its shifted primal with the cold start's options
+(about 17 iterations where a cold start takes 52): one warm replan in 150 took 414 iterations, 5 s."""
+
+WARM_TOL = 1e-6
+"""Choice: Ipopt's tolerance for warm replans (its default 1e-8 stays for cold starts): a plan that is
+replanned within 1-10 s needs no more, and it saves an iteration of the 4-5 a replan takes."""
 
 WARM_MU_INIT = 1e-6
 """Initial barrier for warm starts, as in Paper F §IV-B: a shifted solution is already near-optimal,

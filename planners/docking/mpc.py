@@ -124,18 +124,19 @@ class DockingMPC:
         return np.array([eta[0], eta[1], planned + wrap_angle(eta[2] - planned)])
 
     def _solve(self, now: float, x0: np.ndarray, A: np.ndarray, b: np.ndarray) -> tuple[OcpSolution, dict[str, float]]:
-        """Warm from the previous solution shifted by the time since it was solved; cold when there
-        is none, or when the warm start fails."""
-        times = {}
+        """Warm from the previous solution shifted by the time since it was solved; when that fails,
+        from its shifted primal with the cold start's options; cold when there is none."""
+        times, previous = {}, None
         if self._solution is not None and now - self._solved_at < self.transcription.horizon_s:
-            intervals = (now - self._solved_at) / self.transcription.step_s
+            previous = self._solution, (now - self._solved_at) / self.transcription.step_s
             started = time.perf_counter()
-            solution = self._ocp.solve(x0, self.goal, A, b, warm=self._solution, shift=intervals)
+            solution = self._ocp.solve(x0, self.goal, A, b, warm=previous[0], shift=previous[1])
             times["ocp_warm_s"] = time.perf_counter() - started
             if solution.success:
                 return solution, times
         started = time.perf_counter()
-        solution = self._ocp.solve(x0, self.goal, A, b)
+        solution = (self._ocp.solve(x0, self.goal, A, b) if previous is None else
+                    self._ocp.solve(x0, self.goal, A, b, warm=previous[0], shift=previous[1], duals=False))
         times["ocp_cold_s"] = time.perf_counter() - started
         return solution, times
 

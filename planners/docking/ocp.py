@@ -163,15 +163,17 @@ class DockingOCP:
         self._lock = threading.Lock()  # one solver, shared by every session (and the API) across threads
 
     def solve(self, x0: np.ndarray, goal: np.ndarray, A: np.ndarray, b: np.ndarray,
-              warm: OcpSolution | None = None, shift: float = 0.0) -> OcpSolution:
+              warm: OcpSolution | None = None, shift: float = 0.0, duals: bool = True) -> OcpSolution:
         """Solve from x0 (6,) towards goal (3,) inside {p : A p <= b} (K rows); `warm` is the previous
-        solution, of which `shift` intervals (a fraction allowed) have passed."""
+        solution, of which `shift` intervals (a fraction allowed) have passed; without its `duals`, the
+        shifted primal starts a solve with the cold start's options."""
         p = np.concatenate([x0, goal, np.asarray(A, float).ravel(order="F"), b])
         lbg, ubg = (np.asarray(v).ravel() for v in self._bounds(p))
         with self._lock:
-            if warm is None:
+            if warm is None or not duals:
                 solver = self._cold
-                result = solver(x0=self._cold_guess(x0), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
+                guess = self._cold_guess(x0) if warm is None else _shift(warm.w, self._variables, shift)
+                result = solver(x0=guess, p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
             else:
                 solver = self._warm
                 result = solver(x0=_shift(warm.w, self._variables, shift), lam_g0=_shift(warm.lam_g, self._constraints, shift),
@@ -227,6 +229,7 @@ def _ipopt_options(warm: bool) -> dict:
              **config.MUMPS_OPTIONS}
     if warm:
         ipopt |= {"warm_start_init_point": "yes", "mu_init": config.WARM_MU_INIT, "max_iter": config.WARM_MAX_ITERATIONS,
+                  "tol": config.WARM_TOL,
                   "warm_start_bound_push": config.WARM_BOUND_PUSH, "warm_start_slack_bound_push": config.WARM_BOUND_PUSH,
                   "warm_start_mult_bound_push": config.WARM_BOUND_PUSH}
     return {"ipopt": ipopt, "print_time": False}

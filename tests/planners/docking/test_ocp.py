@@ -82,6 +82,16 @@ def test_warm_start_from_the_shifted_solution_converges_in_a_few_iterations(ocp,
     np.testing.assert_allclose(warm.x[:, :2], again.x[:, :2], atol=0.05)
 
 
+def test_the_shifted_primal_alone_starts_faster_than_cold(ocp, cold):
+    """The fallback when a warm replan does not converge: the shifted solution without its multipliers,
+    with the cold start's options, reaches the cold start's optimum in fewer iterations."""
+    x_10s = cold.x[20]
+    primal = ocp.solve(x_10s, GOAL, A, b, warm=cold, shift=5, duals=False)
+    again = ocp.solve(x_10s, GOAL, A, b)
+    assert primal.success and primal.iterations < again.iterations
+    assert primal.cost == pytest.approx(again.cost, rel=1e-3)
+
+
 def test_shift_moves_each_time_block_and_holds_its_last_column():
     # a 2 x 3 block one column per interval, then a 2 x 1 block not in time, column-major
     blocks = [_Block(0, 2, 3, 1), _Block(6, 2, 1, 0)]
