@@ -109,7 +109,9 @@ def test_a_running_mission_gives_its_plan_on_the_bus_clock(api, operator, observ
     now = api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["t"]
     entered = next(e["entered_t"] for e in mission["history"] if e["state"] == "Transit")
     points = mission["plan"]["points"]
-    assert entered > 1.0 and points[0]["t"] == pytest.approx(entered, abs=0.01)  # the plan begins as the leg does
+    # The plan begins as the leg does, on the bus clock; a planner's clock would begin at 0. (The reset above
+    # may restart the bus clock, and a short leg plans in a second: the leg can begin as early as t = 1 s.)
+    assert entered >= 0.5 and points[0]["t"] == pytest.approx(entered, abs=0.01)
     assert points[-1]["t"] - points[0]["t"] == pytest.approx(mission["plan"]["duration_s"], abs=0.01)
     assert points[-1]["t"] > now
 
