@@ -91,30 +91,34 @@ class Mission:
     @property
     def plan(self):
         """The trajectory the vessel is tracking now (a transit plan or the docking plan in use), if any."""
-        return getattr(self.active.get("phase"), "trajectory", None)
+        return self._of_phase("trajectory", None)
 
     @property
     def guard(self):
         """The at-rest guard the phase now running ends on (missions.guards.AtRest), if any."""
-        return getattr(self.active.get("phase"), "guard", None)
+        return self._of_phase("guard", None)
 
     @property
     def plan_offset_s(self) -> float:
         """The plan's time less bus time: a transit plan keeps its planner's clock (from 0, and a
         pause shifts it), a docking plan is stamped on the bus clock (0)."""
-        return getattr(self.active.get("phase"), "offset", 0.0)
+        return self._of_phase("offset", 0.0)
 
     @property
     def convex_set(self):
         """The convex set the docking plan in use keeps the footprint in (planners.convex_set.ConvexSet),
         or None when no docking phase plans."""
-        return getattr(self.active.get("phase"), "convex_set", None)
+        return self._of_phase("convex_set", None)
 
     @property
     def situations(self) -> tuple:
         """Each target's COLREGs situation as the running transit's collision avoidance last read them
         (planners.colav.TargetSituation); () when no transit classifies any."""
-        return getattr(self.active.get("phase"), "situations", ())
+        return self._of_phase("situations", ())
+
+    def _of_phase(self, name: str, default):
+        """An attribute of the phase running now, if it has one (phases differ in what they plan)."""
+        return getattr(self.active.get("phase"), name, default)
 
     def describe(self) -> dict:
         return describe(self.machine, self._model, self.legs)

@@ -191,7 +191,7 @@ class DockingPhase(Phase):
         step = self._take(result) if result is not None else Step()
         if step.trigger in ("fail", "blocked"):
             return step
-        if self._may_replan() and (self.stale or self.session is None or self.session.due(ctx.now)):
+        if _worker_free(self.job, self.asked) and (self.stale or self.session is None or self.session.due(ctx.now)):
             if self.stale:
                 self.hold = Setpoint.hold(ctx.eta)
             self._replan(ctx)
@@ -200,10 +200,6 @@ class DockingPhase(Phase):
         if tracking and self.guard.update(ctx.now, ctx.eta, ctx.nu):
             return Step(setpoint, trigger="arrived")
         return Step(setpoint, trigger=step.trigger, event=step.event)
-
-    def _may_replan(self) -> bool:
-        """Taken, and its worker free: a planner that overran its deadline is not asked again meanwhile."""
-        return self.job is None and (self.asked is None or self.asked.future.done())
 
     def _take(self, result: PlanResult) -> Step:
         """A replan's outcome (Paper G: a failed solve keeps the previous plan in use)."""
@@ -354,10 +350,8 @@ class Transit(Phase):
         if result is not None:
             self.job = None
             step = self._take(result)
-        # One at a time: a step that timed out is not asked again while it still runs (the first one
-        # also builds the NLP, which takes seconds).
-        free = self.job is None and (self.asked is None or self.asked.future.done())
-        if free and step.trigger is None and (ctx.traffic or self.manoeuvre is not None):
+        # The first step also builds the NLP, which takes seconds.
+        if _worker_free(self.job, self.asked) and step.trigger is None and (ctx.traffic or self.manoeuvre is not None):
             self._ask(ctx)
         return step
 
@@ -447,3 +441,9 @@ def _next_is_transit(legs: tuple[Leg, ...]) -> bool:
 def _quoted(result: PlanResult, otherwise: str) -> str:
     """A planner's status and sentence, to stand inside another sentence (without its full stop)."""
     return f"{result.status.value}: {(result.message or otherwise).rstrip('.')}"
+
+
+def _worker_free(job: Job | None, asked: Job | None) -> bool:
+    """One planner job at a time: the last result taken (`job` None) and the last one asked for done, so
+    that a planner that overran its deadline is not asked again while it still runs."""
+    return job is None and (asked is None or asked.future.done())
