@@ -28,13 +28,19 @@ def target_public(target: TargetState) -> TargetPublic:
                         speed=target.speed, course_deg=course_deg, length_m=target.length, beam_m=target.beam)
 
 
+def trajectory_points(trajectory: Trajectory | None, offset_s: float = 0.0) -> list[TrajectoryPointPublic]:
+    """The contract's trajectory points, times less offset_s, degrees at this edge only; none without one."""
+    if trajectory is None:
+        return []
+    return [TrajectoryPointPublic(t=t - offset_s, north=eta[0], east=eta[1], heading_deg=heading_deg_from(eta[2]),
+                                  u=nu[0], v=nu[1], r_deg_s=math.degrees(nu[2]))
+            for t, eta, nu in zip(trajectory.t.tolist(), trajectory.eta.tolist(), trajectory.nu.tolist())]
+
+
 def trajectory_public(trajectory: Trajectory, status: str, solve_time_s: float | None = None,
                       offset_s: float = 0.0) -> TrajectoryPublic:
     """The trajectory with its times less offset_s (a mission's plan: on the bus clock, as `t` of state)."""
-    points = [TrajectoryPointPublic(t=t - offset_s, north=eta[0], east=eta[1], heading_deg=heading_deg_from(eta[2]),
-                                    u=nu[0], v=nu[1], r_deg_s=math.degrees(nu[2]))
-              for t, eta, nu in zip(trajectory.t, trajectory.eta, trajectory.nu)]
-    return TrajectoryPublic(points=points, duration_s=trajectory.duration_s, energy_wh=trajectory.energy_wh,
+    return TrajectoryPublic(points=trajectory_points(trajectory, offset_s), duration_s=trajectory.duration_s, energy_wh=trajectory.energy_wh,
                             length_m=trajectory.length_m, solve_time_s=solve_time_s, status=status)
 
 

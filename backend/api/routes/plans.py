@@ -19,9 +19,8 @@ import numpy as np
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver
-from backend.api.schemas import (DockingPlanCreate, DockingPlanPublic, PlanStages, TransitPlanCreate,
-                                 TransitPlanPublic, TrajectoryPointPublic, heading_deg_from)
-from backend.views import convex_set_public
+from backend.api.schemas import DockingPlanCreate, DockingPlanPublic, PlanStages, TransitPlanCreate, TransitPlanPublic
+from backend.views import convex_set_public, trajectory_points
 from maps import MapNotFound, load_map
 from planners.docking import DockingMPC, DockingProblem
 from planners.transit import TransitProblem, plan_transit
@@ -51,7 +50,7 @@ def _public(result: PlanResult) -> TransitPlanPublic:
     times = result.solve_times
     stages = PlanStages(search_s=times.get("search", 0.0), ocp_s=times.get("ocp", 0.0))
     trajectory = result.trajectory if result else None
-    return TransitPlanPublic(points=_points(trajectory), duration_s=trajectory.duration_s if trajectory else 0.0,
+    return TransitPlanPublic(points=trajectory_points(trajectory), duration_s=trajectory.duration_s if trajectory else 0.0,
                              energy_wh=result.energy_wh if trajectory else 0.0,
                              length_m=trajectory.length_m if trajectory else 0.0,
                              solve_time_s=stages.search_s + stages.ocp_s, status=result.status.value, stages=stages)
@@ -68,7 +67,7 @@ def plan_docking(body: DockingPlanCreate, _role: CurrentObserver) -> DockingPlan
     if result.status in (PlanStatus.INVALID_START, PlanStatus.INVALID_GOAL):
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, result.message)
     trajectory, convex = (result.trajectory if result else None), mpc.convex_set
-    return DockingPlanPublic(points=_points(trajectory), duration_s=trajectory.duration_s if trajectory else 0.0,
+    return DockingPlanPublic(points=trajectory_points(trajectory), duration_s=trajectory.duration_s if trajectory else 0.0,
                              energy_wh=result.energy_wh if trajectory else 0.0,
                              length_m=trajectory.length_m if trajectory else 0.0,
                              solve_time_s=sum(result.solve_times.values()), status=result.status.value,
@@ -81,11 +80,3 @@ def _harbour(map_id: str):
         return load_map(map_id)
     except MapNotFound as error:
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, str(error))
-
-
-def _points(trajectory) -> list[TrajectoryPointPublic]:
-    """The contract's trajectory points, degrees at this edge only."""
-    return [] if trajectory is None else [
-        TrajectoryPointPublic(t=t, north=eta[0], east=eta[1], heading_deg=heading_deg_from(eta[2]),
-                              u=nu[0], v=nu[1], r_deg_s=math.degrees(nu[2]))
-        for t, eta, nu in zip(trajectory.t.tolist(), trajectory.eta.tolist(), trajectory.nu.tolist())]
