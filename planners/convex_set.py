@@ -101,13 +101,7 @@ def _bounding(A: np.ndarray, h: np.ndarray, rows: np.ndarray, k: int | None) -> 
     """The first k of `rows`, in their order, that bound {x : A_rows x <= h_rows} within the far square:
     Paper G's LP (27), min h_i - A_i x subject to the other rows, is < 0; in 2-D it is closed-form."""
     A_c, h_c = np.concatenate([A[rows], FAR_A]), np.concatenate([h[rows], np.full(len(FAR_A), FAR_M)])
-    kept = []
-    for i, row in enumerate(rows):
-        if len(kept) == k:
-            break
-        if _facet_length(A_c, h_c, i) > 0:
-            kept.append(row)
-    return np.asarray(kept, dtype=int)
+    return rows[np.flatnonzero(_facet_lengths(A_c, h_c, len(rows)) > 0)[:k]]
 
 
 def _peel(hull: np.ndarray, dual: np.ndarray) -> np.ndarray:
@@ -128,16 +122,17 @@ def _peel(hull: np.ndarray, dual: np.ndarray) -> np.ndarray:
             return hull
 
 
-def _facet_length(A: np.ndarray, h: np.ndarray, i: int) -> float:
-    """Length of row i's line x = h_i A_i + s t (t its tangent) inside all the other rows: for row j,
-    s (A_j . t) <= h_j - h_i (A_j . A_i)."""
-    rate = A[:, 1] * A[i, 0] - A[:, 0] * A[i, 1]
-    room = h - h[i] * (A @ A[i])
-    room[i] = np.inf  # a row does not clip itself
-    if np.any(room[rate == 0] < 0):
-        return -np.inf  # a parallel row nearer than this one hides it
+def _facet_lengths(A: np.ndarray, h: np.ndarray, n: int) -> np.ndarray:
+    """Per row i < n, the length of its line x = h_i A_i + s t (t its tangent) inside all the other
+    rows: for row j, s (A_j . t) <= h_j - h_i (A_j . A_i); -inf where a parallel row nearer hides it."""
+    rate = A[None, :, 1] * A[:n, None, 0] - A[None, :, 0] * A[:n, None, 1]  # (n, rows): A_j . t_i
+    room = h[None, :] - h[:n, None] * (A[:n] @ A.T)
+    room[np.arange(n), np.arange(n)] = np.inf  # a row does not clip itself
+    hidden = np.any((rate == 0) & (room < 0), axis=1)
     bound = np.divide(room, rate, out=np.zeros_like(room), where=rate != 0)
-    return np.min(bound[rate > 0], initial=np.inf) - np.max(bound[rate < 0], initial=-np.inf)
+    upper = np.min(np.where(rate > 0, bound, np.inf), axis=1)
+    lower = np.max(np.where(rate < 0, bound, -np.inf), axis=1)
+    return np.where(hidden, -np.inf, upper - lower)
 
 
 def _inner_radius(dual: np.ndarray) -> float:

@@ -17,7 +17,9 @@ from planners.transit.config import MAX_HALF_PLANES
 def corridor(harbour: HarbourMap, seeds: np.ndarray) -> list[ConvexSet]:
     """Paper G's construction with Σ = I, the special case Paper F describes (grow a circle about the
     seed, add the tangent half-plane at each contact), over the map's coast and boundary edges."""
-    return [convex_set(seed, harbour.edges, k=MAX_HALF_PLANES) for seed in seeds]
+    unique, which = np.unique(seeds, axis=0, return_inverse=True)  # the turns at rest repeat a seed for a minute
+    regions = [convex_set(seed, harbour.edges, k=MAX_HALF_PLANES) for seed in unique]
+    return [regions[i] for i in which.ravel()]
 
 
 def half_planes(regions: list[ConvexSet], clearance_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
