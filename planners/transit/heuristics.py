@@ -30,6 +30,7 @@ from vessel.angles import wrap_angle
 # The 8 neighbours and the 8 knight moves: every node two layers out whose direction is new (Paper F §III-E).
 SIXTEEN = np.array([(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1),
                     (2, 1), (1, 2), (-1, 2), (-2, 1), (-2, -1), (-1, -2), (1, -2), (2, -1)])
+CELL_CORNERS = np.array([(0, 0), (0, 1), (1, 0), (1, 1)])
 HEADINGS = round(2 * math.pi / HEADING_BIN)
 NONHOLONOMIC_FILE = Path(__file__).with_name("data") / "nonholonomic.npy"
 """Built from the primitives on first use (about a second) if missing; delete it with the primitives' cache."""
@@ -48,12 +49,10 @@ class GridCost:
         r_c to spare can still have its nearest node closer than r_c to land."""
         points = np.atleast_2d(points)
         corner = np.floor((points - self.origin) / self.grid).astype(int)
-        best = np.full(len(points), np.inf)
-        for offset in ((0, 0), (0, 1), (1, 0), (1, 1)):
-            index = np.clip(corner + offset, 0, np.array(self.cost.shape) - 1)
-            to_node = np.linalg.norm(self.origin + index * self.grid - points, axis=1)
-            best = np.minimum(best, self.cost[index[:, 0], index[:, 1]] + self.cost_per_m * to_node)
-        return best
+        index = np.clip(corner[:, None, :] + CELL_CORNERS, 0, np.array(self.cost.shape) - 1)  # (n, 4, 2)
+        offset = self.origin + index * self.grid - points[:, None, :]
+        to_node = np.sqrt(offset[..., 0] ** 2 + offset[..., 1] ** 2)
+        return np.min(self.cost[index[..., 0], index[..., 1]] + self.cost_per_m * to_node, axis=1)
 
 
 def cruise_cost_per_m(course: np.ndarray, wind_ne) -> np.ndarray:
