@@ -84,16 +84,26 @@ STEP_S = 1.0                              # h*, Paper F §IV-B; N = floor(t_f*/h
 COLLOCATION_DEGREE = 3                    # Legendre points per interval, Paper F §IV-B
 MU_INIT_WARM = 1e-6                       # Ipopt mu_init for a warm start, Paper F §IV-B (the Paper C baseline's)
 MU_INIT_PATH = 1e-4
-"""Choice, not Paper F's 1e-6: Ipopt's mu_init for Paper F's pipeline, whose guess is the search's path at
-rest (warm_start.straightened). Measured (quiet machine, OCP s): Paper H legs 9.9 and 9.9 with the full
-straightened state at 1e-6, 7.0 and 5.6 with the path at Ipopt's default, 6.4 and 9.3 with the path at
-1e-4; Brattøra's and Ravnkloa's to_berth legs (105-140 s) 12.8, 29.5, 12.3 -> 4.4, 2.4, 4.6 -> 1.8, 1.9, 1.3."""
+"""Choice, not Paper F's 1e-6: Ipopt's mu_init for the coarse solve of Paper F's pipeline, whose guess is
+the search's path at rest (warm_start.straightened). Measured in one solve on the full grid, before
+COARSE_FACTOR (quiet machine, OCP s): Paper H legs 9.9 and 9.9 with the full straightened state at 1e-6,
+7.0 and 5.6 with the path at Ipopt's default, 6.4 and 9.3 with the path at 1e-4; Brattøra's and Ravnkloa's to_berth legs (105-140 s) 12.8, 29.5, 12.3 -> 4.4, 2.4, 4.6 -> 1.8, 1.9, 1.3."""
+COARSE_FACTOR = 5
+"""Choice: Paper F's stage 2 is first solved on every 5th interval boundary (h about 5 s, its corridor
+regions those of the full grid), from the search's path, and then on the full grid from that solution at
+Paper F's mu_init (planner._coarse_to_fine). The coarse solve costs a fifth an iteration and makes the
+guess of the full one dynamically consistent. Measured (quiet machine, Paper H legs, OCP s / Ipopt
+iterations): in one solve from the path 5.9 / 77 and 8.8 / 103; coarse then full 0.8 / 46 + 3.2 / 35
+and 0.9 / 62 + 3.2 / 32. Handing the coarse multipliers on as well did not cut the full solve's iterations."""
 INTERVAL_CLASSES = (50, 100, 150, 200, 250, 300, 350, 400, 450, 500, 600, 700, 800, 1000, 1200)
 """Choice: the fixed interval counts a stage-2 solver is built for. A plan takes the smallest class with
-N >= floor(t_f*/h*) + 1 (so h = t_f/N <= h*); each class is built once (about 10 s of CPU at N = 500,
-mostly CasADi expanding the NLP to SX for fast derivatives) and then re-solved with new parameters.
-Every 50 up to 500, so that a leg solves at most ~10 % more intervals than it needs (an Ipopt iteration
+N >= floor(t_f*/h*) + 1 (so h = t_f/N <= h*); each is a multiple of COARSE_FACTOR and is built once (about
+10 s of CPU at N = 500, mostly CasADi expanding the NLP to SX for fast derivatives), then re-solved with
+new parameters. Every 50 up to 500, so that a leg solves at most ~10 % more intervals than it needs (an Ipopt iteration
 costs about in proportion to N) while a harbour's legs still share a handful of solvers."""
+MUMPS_OPTIONS = {"mumps_scaling": 0, "mumps_permuting_scaling": 0}
+"""Choice: MUMPS's own scalings off (Ipopt's NLP scaling stays on). Measured (quiet machine, Paper H legs,
+coarse then full solve, OCP s): 5.16 and 4.37 with them, 4.29 and 4.08 without; the iterations are the same."""
 IPOPT_TOL = 1e-6
 """Choice: Ipopt's convergence tolerance (Paper F gives no other Ipopt option)."""
 IPOPT_MAX_ITER = 1000

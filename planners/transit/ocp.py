@@ -24,7 +24,7 @@ import casadi as ca
 import numpy as np
 
 from planners.collocation import collocation_coefficients
-from planners.transit.config import IPOPT_MAX_ITER, IPOPT_TOL, MAX_HALF_PLANES
+from planners.transit.config import IPOPT_MAX_ITER, IPOPT_TOL, MAX_HALF_PLANES, MUMPS_OPTIONS
 from planners.transit.cost import stage_cost
 from planners.transit.model import bound_velocity_and_force, planning_dynamics
 from planners.transit.transcription import (Collocation, Method, collocation_states, discretize,
@@ -116,7 +116,7 @@ class TransitOCP:
 
         self.deadline = _Deadline(opti.nx, opti.ng, opti.np)
         self.lock = threading.Lock()  # one Opti, one solve at a time: missions plan on worker threads
-        ipopt = {"print_level": 0, "sb": "yes", "tol": IPOPT_TOL, "max_iter": IPOPT_MAX_ITER}
+        ipopt = {"print_level": 0, "sb": "yes", "tol": IPOPT_TOL, "max_iter": IPOPT_MAX_ITER, **MUMPS_OPTIONS}
         if mu_init is not None:
             ipopt["mu_init"] = mu_init
         # expand: SX derivatives evaluate about 3x faster than MX ones; the price is paid once, at the build.

@@ -3,15 +3,18 @@
     plan_transit(problem, *, deadline_s=inf, on_progress=None, pipeline=Pipeline.PAPER_F) -> PlanResult
 
 Pipelines, one code path with the stage-1 guess and the transcription as the differences:
-    PAPER_F   hybrid A* warm start (straightened in its corridor), collocation, free final time (Paper F)
-    COLD      the same corridor and OCP, started from the straight line instead of the search (Paper F's
-              corridor needs the search, so only the initial guess is taken away)
+    PAPER_F   hybrid A* warm start (straightened in its corridor), collocation, free final time (Paper F),
+              solved on a coarse grid first and then on the full one (config.COARSE_FACTOR)
+    COLD      the same corridor and OCP without an initial guess: Ipopt starts from zero with its default
+              barrier, as Paper C's cold start did (Paper F's corridor needs the search, so only the guess
+              is taken away)
     PAPER_C   grid A*, waypoint reduction, arcs with artificial speed; multiple-shooting RK4, fixed final
               time (Paper C; its ellipses replaced by the same corridor so that only the method differs)
 """
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 import logging
 import math
@@ -21,8 +24,8 @@ from typing import Callable
 import numpy as np
 
 from planners.transit.clearance import clearance_raster
-from planners.transit.config import (COLLOCATION_DEGREE, INTERVAL_CLASSES, MU_INIT_PATH, MU_INIT_WARM, OUTPUT_STEP_S,
-                                     PAPER_C_RK4_STEPS, STEP_S)
+from planners.transit.config import (COARSE_FACTOR, COLLOCATION_DEGREE, INTERVAL_CLASSES, MU_INIT_PATH, MU_INIT_WARM,
+                                     OUTPUT_STEP_S, PAPER_C_RK4_STEPS, STEP_S)
 from planners.transit.corridor import corridor, half_planes
 from planners.transit.ocp import OCPInput, sample_solution, transit_ocp
 from planners.transit.paper_c import paper_c_guess
@@ -83,21 +86,23 @@ def plan_transit(problem: TransitProblem, *, deadline_s: float = math.inf,
 
     # ---- stage 2: the OCP in the corridor about the warm start
     A_n, A_e, b = half_planes(corridor(problem.harbour, X_guess[:2].T), problem.clearance_m)
-    if pipeline is Pipeline.PAPER_F:
-        X_guess, U_guess = straightened(X_guess, (A_n, A_e, b), tf_guess / N)
-    elif pipeline is Pipeline.COLD:
-        X_guess, U_guess = straight_line(start, goal, N, tf_guess)
-    method = Collocation(COLLOCATION_DEGREE) if pipeline is not Pipeline.PAPER_C else MultipleShooting(PAPER_C_RK4_STEPS)
-    ocp = transit_ocp(N, method, {Pipeline.PAPER_F: MU_INIT_PATH, Pipeline.COLD: None, Pipeline.PAPER_C: MU_INIT_WARM}[pipeline])
-    psi_goal = X_guess[2, -1] + wrap_angle(goal[2] - X_guess[2, -1])
-    progress(f"stage 2, {type(method).__name__} OCP")
-    out = ocp.solve(OCPInput(
-        x0=np.r_[start, 0.0, 0.0, 0.0], xf=np.r_[goal[:2], psi_goal, 0.0, 0.0, 0.0],
+    ocp_input = OCPInput(
+        x0=np.r_[start, 0.0, 0.0, 0.0], xf=np.r_[goal, 0.0, 0.0, 0.0],
         wind_ne=np.asarray(problem.wind_ne, float), half_planes=(A_n, A_e, b),
         tf_min=tf_guess if pipeline is Pipeline.PAPER_C else 0.0, tf_max=tf_guess,
-        X_guess=X_guess, U_guess=U_guess, tf_guess=tf_guess), deadline)
+        X_guess=X_guess, U_guess=U_guess, tf_guess=tf_guess)
+    method = MultipleShooting(PAPER_C_RK4_STEPS) if pipeline is Pipeline.PAPER_C else Collocation(COLLOCATION_DEGREE)
+    progress(f"stage 2, {type(method).__name__} OCP")
+    if pipeline is Pipeline.PAPER_F:
+        out, iterations = _coarse_to_fine(ocp_input, deadline)
+    else:
+        if pipeline is Pipeline.COLD:  # no guess: every variable where CasADi puts one without, at zero (t_f at t_f*)
+            X_guess, U_guess = np.zeros_like(X_guess), np.zeros_like(U_guess)
+        ocp = transit_ocp(N, method, MU_INIT_WARM if pipeline is Pipeline.PAPER_C else None)
+        out = ocp.solve(_guessing(ocp_input, X_guess, U_guess, tf_guess), deadline)
+        iterations = f"{out.iterations} iterations"
     times = {"search": search_s, "ocp": time.monotonic() - started - search_s}
-    progress(f"stage 2 {out.outcome} in {out.solve_s:.2f} s, {out.iterations} iterations")
+    progress(f"stage 2 {out.outcome} in {times['ocp']:.2f} s, {iterations}")
     if out.outcome != "solved":
         status = PlanStatus.TIMEOUT if out.outcome == "timeout" else PlanStatus.INFEASIBLE
         sentence = ("The optimisation ran out of time." if out.outcome == "timeout"
@@ -106,6 +111,29 @@ def plan_transit(problem: TransitProblem, *, deadline_s: float = math.inf,
     trajectory = to_trajectory(*sample_solution(out, method, OUTPUT_STEP_S), problem.wind_ne)
     return PlanResult(PlanStatus.EXACT, trajectory, cost=out.objective, energy_wh=trajectory.energy_wh,
                       solve_times=times)
+
+
+def _coarse_to_fine(fine: OCPInput, deadline: float):
+    """Paper F's stage 2 solved twice: on every COARSE_FACTOR-th interval boundary from the straightened
+    search path (its corridor regions the same), then on the full grid from that solution, sampled
+    along its collocation polynomials, with Paper F's mu_init. See config.COARSE_FACTOR."""
+    N = fine.U_guess.shape[1]
+    method, every = Collocation(COLLOCATION_DEGREE), slice(None, None, COARSE_FACTOR)
+    X_path, U_path = straightened(fine.X_guess[:, every], tuple(a[:, every] for a in fine.half_planes),
+                                  fine.tf_guess * COARSE_FACTOR / N)
+    coarse = dataclasses.replace(fine, half_planes=tuple(a[:, every] for a in fine.half_planes))
+    out = transit_ocp(N // COARSE_FACTOR, method, MU_INIT_PATH).solve(_guessing(coarse, X_path, U_path, fine.tf_guess), deadline)
+    if out.outcome != "solved":
+        return out, f"{out.iterations} iterations on the coarse grid"
+    X, U = resample(*sample_solution(out, method, out.tf / (N * 4)), N)
+    refined = transit_ocp(N, method, MU_INIT_WARM).solve(_guessing(fine, X, U, out.tf), deadline)
+    return refined, f"{out.iterations + refined.iterations} iterations ({out.iterations} on the coarse grid)"
+
+
+def _guessing(p: OCPInput, X: np.ndarray, U: np.ndarray, tf: float) -> OCPInput:
+    """p with the initial guess X, U, tf, and the goal's heading unwrapped next to the guess's end."""
+    psi_goal = X[2, -1] + wrap_angle(p.xf[2] - X[2, -1])
+    return dataclasses.replace(p, xf=np.r_[p.xf[:2], psi_goal, p.xf[3:]], X_guess=X, U_guess=U, tf_guess=tf)
 
 
 def interval_count(tf: float) -> int:
@@ -120,15 +148,6 @@ def resample(t: np.ndarray, x: np.ndarray, tau: np.ndarray, N: int) -> tuple[np.
     X = np.array([np.interp(t_k, t, column) for column in x.T])
     U = np.array([np.interp(t_k[:-1], t, column) for column in tau.T])
     return X, U
-
-
-def straight_line(start: np.ndarray, goal: np.ndarray, N: int, tf: float) -> tuple[np.ndarray, np.ndarray]:
-    """The cold start: the pose moving evenly from start to goal, body velocity zero, no force."""
-    s = np.linspace(0.0, 1.0, N + 1)
-    end = np.r_[goal[:2], start[2] + wrap_angle(goal[2] - start[2])]
-    X = np.zeros((6, N + 1))
-    X[:3] = start[:, None] + s * (end - start)[:, None]
-    return X, np.zeros((3, N))
 
 
 def to_trajectory(t: np.ndarray, x: np.ndarray, tau: np.ndarray, wind_ne) -> Trajectory:
