@@ -80,6 +80,10 @@ pressed against it. (A map edge keeps SET_MARGIN_M, or the berth would be out of
 INACTIVE_ROW_B_M = 1.0
 """Choice: a set with fewer than K rows is padded with 0ᵀp <= 1, which no pose can violate."""
 
+SAME_FACE_COS = math.cos(math.radians(10.0))
+"""Choice: a row of a new set whose normal lies within 10 deg of a row of the previous set is taken for
+the same face and keeps that row's place, so that a warm start's multipliers stay with their face."""
+
 GOAL_TOLERANCE = (0.1, math.radians(1.0))
 """Choice: a plan whose end lies within 0.1 m and 1 deg of the goal reaches it (EXACT); else APPROXIMATE."""
 
@@ -97,9 +101,10 @@ WARM_MAX_ITERATIONS = 20
 in bench.docking 16) is abandoned for a start from its shifted primal with the cold start's options
 (about 17 iterations where a cold start takes 52): one warm replan in 150 took 414 iterations, 5 s."""
 
-WARM_TOL = 1e-6
+WARM_TOL = 1e-5
 """Choice: Ipopt's tolerance for warm replans (its default 1e-8 stays for cold starts): a plan that is
-replanned within 1-10 s needs no more, and it saves an iteration of the 4-5 a replan takes."""
+replanned within 1-10 s needs no more. Measured in bench.docking (quiet machine, warm p50 / p95 ms): 1e-6
+45 / 105, 47 / 73, 39 / 152; 1e-5 34 / 83, 38 / 64, 30 / 148, with the same final errors to 1 mm."""
 
 WARM_MU_INIT = 1e-6
 """Initial barrier for warm starts, as in Paper F §IV-B: a shifted solution is already near-optimal,

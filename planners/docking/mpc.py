@@ -6,11 +6,12 @@
         .replan(now, eta, nu, obstacle_points) -> PlanResult
         .reference(now) -> TrajectoryPoint | None the plan to track, for the DP controller at 10 Hz
         .convex_set, .trajectory                  the set and the plan in use
+    aligned_rows(A, b, previous_A) -> (A, b)      a set's rows in the order of the previous set's faces
 
 Each replan builds the convex set about the vessel from the map's edges and the current obstacle
 points (lidar), takes it if the previous plan stays feasible in it (Paper G §IV-A), and solves the OCP
-from the measured state (Paper G eq. 10e), warm-started from the previous solution shifted to now. A
-failed solve keeps the previous trajectory in use and reports the failure as the result's status.
+from the measured state (Paper G eq. 10e), warm-started from the previous solution shifted to now, the
+set's faces kept in the rows they had (aligned_rows). A failed solve keeps the previous trajectory in use and reports the failure as the result's status.
 Undocking is the same problem towards an undock pose. Pure: no I/O, no clock of its own.
 """
 
@@ -67,6 +68,7 @@ class DockingMPC:
         self.trajectory: Trajectory | None = None
         self._ocp = shared_ocp(problem.weights, transcription)
         self._solution: OcpSolution | None = None
+        self._rows: tuple[np.ndarray, np.ndarray] | None = None  # the set's rows as the last solve had them
         self._solved_at = -math.inf
         self._tried_at = -math.inf
 
@@ -91,6 +93,9 @@ class DockingMPC:
         set_s = time.perf_counter() - started
         x0 = np.concatenate([self._continuous(now, eta), nu])
         A, b = _padded(self.convex_set, config.HALF_PLANES)
+        if self._rows is not None:
+            A, b = aligned_rows(A, b, self._rows[0])
+        self._rows = A, b
         solution, solve_times = self._solve(now, x0, A, b)
         solve_times["convex_set_s"] = set_s
         if not solution.success:
@@ -170,6 +175,25 @@ def _padded(convex: ConvexSet, rows: int) -> tuple[np.ndarray, np.ndarray]:
     A, b = np.zeros((rows, 2)), np.full(rows, config.INACTIVE_ROW_B_M)
     A[:len(convex.A)], b[:len(convex.b)] = convex.A[:rows], convex.b[:rows] - config.SET_MARGIN_M
     return A, b
+
+
+def aligned_rows(A: np.ndarray, b: np.ndarray, previous_A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The rows reordered so that each face of the previous set keeps its row: the warm start's
+    multipliers belong to rows, and a set generator lists its faces nearest first, so a face that the
+    vessel moved away from would otherwise start with the multiplier of another (measured on the first
+    replan off the quay when undocking: 20 iterations unconverged, then 17 more from the shifted primal;
+    18 with the rows aligned)."""
+    similarity = A @ previous_A.T  # cosines of unit normals; padding rows are 0
+    order, free = np.full(len(A), -1), list(range(len(A)))
+    for i, j in zip(*np.unravel_index(np.argsort(-similarity, axis=None), similarity.shape)):
+        if similarity[i, j] < config.SAME_FACE_COS:
+            break
+        if i not in order and j in free:
+            order[j] = i
+            free.remove(j)
+    rest = [i for i in range(len(A)) if i not in order]
+    order[free] = rest
+    return A[order], b[order]
 
 
 def _trajectory(now: float, solution: OcpSolution) -> Trajectory:

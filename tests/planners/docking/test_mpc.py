@@ -12,7 +12,7 @@ import pytest
 
 from maps import load_map
 from planners.docking import DockingMPC, DockingProblem, config
-from planners.docking.mpc import unmapped_points
+from planners.docking.mpc import aligned_rows, unmapped_points
 from planners.types import PlanStatus
 
 START = np.array([20.0, -45.0, math.radians(45.0)])
@@ -89,3 +89,14 @@ def test_obstacle_points_on_mapped_coast_are_dropped_and_the_rest_thinned(bratto
     boat = np.array([[10.2, -40.2], [10.4, -40.3], [10.9, -40.9], [12.5, -40.5]])
     kept = unmapped_points(np.vstack([on_quay, boat]), brattora)
     np.testing.assert_array_equal(kept, boat[[0, 3]])  # one per 1 m cell, the quay's point gone
+
+
+def test_a_new_sets_rows_keep_the_places_of_the_faces_they_share_with_the_previous_set():
+    # The warm start's multipliers belong to rows: a face the vessel still meets must keep its row.
+    turned = math.radians(5.0)
+    previous = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, 0.0]])
+    new = np.array([[0.0, -1.0], [-1.0, 0.0], [math.cos(turned), math.sin(turned)], [0.0, 0.0]])
+    A, b = aligned_rows(new, np.array([4.0, 1.0, 2.0, 1.0]), previous)
+    np.testing.assert_array_equal(A[[0, 2]], new[[2, 1]])      # the face turned by 5 deg and the unchanged one
+    np.testing.assert_array_equal(b[[0, 2]], [2.0, 1.0])
+    assert {tuple(row) for row in A[[1, 3]]} == {(0.0, -1.0), (0.0, 0.0)}  # a new face and the padding fill the rest
