@@ -95,6 +95,11 @@ Paper F's mu_init (planner._coarse_to_fine). The coarse solve costs a fifth an i
 guess of the full one dynamically consistent. Measured (quiet machine, Paper H legs, OCP s / Ipopt
 iterations): in one solve from the path 5.9 / 77 and 8.8 / 103; coarse then full 0.8 / 46 + 3.2 / 35
 and 0.9 / 62 + 3.2 / 32. Handing the coarse multipliers on as well did not cut the full solve's iterations."""
+FINE_MAX_ITERATIONS = 80
+"""Choice: the full-grid solve from the coarse solution is given up after this many iterations (twice the
+most the Paper H legs took) and started again from that solution's path at rest. On a straight 300 m leg
+(tests' crosswind case) it wandered for 290-400 iterations from the coarse state, and converged in about
+50 from its path; the single solve from the search's path took 74."""
 INTERVAL_CLASSES = (50, 100, 150, 200, 250, 300, 350, 400, 450, 500, 600, 700, 800, 1000, 1200)
 """Choice: the fixed interval counts a stage-2 solver is built for. A plan takes the smallest class with
 N >= floor(t_f*/h*) + 1 (so h = t_f/N <= h*); each is a multiple of COARSE_FACTOR and is built once (about

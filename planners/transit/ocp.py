@@ -1,7 +1,7 @@
 """Stage 2: the energy-optimal trajectory in the convex corridor, free final time (Paper F §IV, eq. 20).
 
     transit_ocp(N, method, mu_init) -> TransitOCP        built once per size and method, then re-solved
-    TransitOCP.solve(OCPInput, deadline) -> OCPOutput
+    TransitOCP.solve(OCPInput, deadline, max_iterations) -> OCPOutput
 
 Parameters (re-set per plan, so one build serves every plan with N intervals):
     x0, xf        [eta; 0_3]          start and goal at rest                     (20e-f)
@@ -57,12 +57,13 @@ class OCPOutput:
 
 
 class _Deadline(ca.Callback):
-    """Ipopt's iteration callback: a non-zero return stops the solve (CasADi: User_Requested_Stop)."""
+    """Ipopt's iteration callback: a non-zero return stops the solve (CasADi: User_Requested_Stop), at
+    the deadline or after `iterations_left` more iterations."""
 
     def __init__(self, nx: int, ng: int, np_: int):
         ca.Callback.__init__(self)
         self.sizes = {"x": nx, "lam_x": nx, "g": ng, "lam_g": ng, "f": 1, "lam_p": np_}
-        self.deadline = math.inf
+        self.deadline, self.iterations_left = math.inf, math.inf
         self.construct("deadline", {})
 
     def get_n_in(self):
@@ -81,7 +82,8 @@ class _Deadline(ca.Callback):
         return ca.Sparsity.dense(self.sizes.get(ca.nlpsol_out(i), 0), 1)
 
     def eval(self, _args):
-        return [1.0 if time.monotonic() > self.deadline else 0.0]
+        self.iterations_left -= 1
+        return [1.0 if time.monotonic() > self.deadline or self.iterations_left < 0 else 0.0]
 
 
 class TransitOCP:
@@ -123,11 +125,12 @@ class TransitOCP:
         opti.solver("ipopt", {"expand": True, "print_time": False, "iteration_callback": self.deadline,
                               "iteration_callback_step": 1, "detect_simple_bounds": True}, ipopt)
 
-    def solve(self, p: OCPInput, deadline: float = math.inf) -> OCPOutput:
+    def solve(self, p: OCPInput, deadline: float = math.inf, max_iterations: float = math.inf) -> OCPOutput:
+        """Ends "timeout" at the deadline (a time.monotonic() instant) or after max_iterations."""
         with self.lock:
-            return self._solve(p, deadline)
+            return self._solve(p, deadline, max_iterations)
 
-    def _solve(self, p: OCPInput, deadline: float) -> OCPOutput:
+    def _solve(self, p: OCPInput, deadline: float, max_iterations: float) -> OCPOutput:
         opti = self.opti
         A_n, A_e, b = p.half_planes
         for parameter, value in ((self.x0, p.x0), (self.xf, p.xf), (self.wind, p.wind_ne), (self.A_n, A_n),
@@ -139,7 +142,7 @@ class TransitOCP:
         opti.set_initial(self.U, p.U_guess)
         opti.set_initial(self.tf, p.tf_guess)
 
-        self.deadline.deadline = deadline
+        self.deadline.deadline, self.deadline.iterations_left = deadline, max_iterations
         started = time.perf_counter()
         try:
             solution = opti.solve()

@@ -24,8 +24,8 @@ from typing import Callable
 import numpy as np
 
 from planners.transit.clearance import clearance_raster
-from planners.transit.config import (COARSE_FACTOR, COLLOCATION_DEGREE, INTERVAL_CLASSES, MU_INIT_PATH, MU_INIT_WARM,
-                                     OUTPUT_STEP_S, PAPER_C_RK4_STEPS, STEP_S)
+from planners.transit.config import (COARSE_FACTOR, COLLOCATION_DEGREE, FINE_MAX_ITERATIONS, INTERVAL_CLASSES,
+                                     MU_INIT_PATH, MU_INIT_WARM, OUTPUT_STEP_S, PAPER_C_RK4_STEPS, STEP_S)
 from planners.transit.corridor import corridor, half_planes
 from planners.transit.ocp import OCPInput, sample_solution, transit_ocp
 from planners.transit.paper_c import paper_c_guess
@@ -116,7 +116,8 @@ def plan_transit(problem: TransitProblem, *, deadline_s: float = math.inf,
 def _coarse_to_fine(fine: OCPInput, deadline: float):
     """Paper F's stage 2 solved twice: on every COARSE_FACTOR-th interval boundary from the straightened
     search path (its corridor regions the same), then on the full grid from that solution, sampled
-    along its collocation polynomials, with Paper F's mu_init. See config.COARSE_FACTOR."""
+    along its collocation polynomials, with Paper F's mu_init; if that has not converged in
+    FINE_MAX_ITERATIONS, once more from the solution's path at rest. See config.COARSE_FACTOR."""
     N = fine.U_guess.shape[1]
     method, every = Collocation(COLLOCATION_DEGREE), slice(None, None, COARSE_FACTOR)
     X_path, U_path = straightened(fine.X_guess[:, every], tuple(a[:, every] for a in fine.half_planes),
@@ -126,8 +127,14 @@ def _coarse_to_fine(fine: OCPInput, deadline: float):
     if out.outcome != "solved":
         return out, f"{out.iterations} iterations on the coarse grid"
     X, U = resample(*sample_solution(out, method, out.tf / (N * 4)), N)
-    refined = transit_ocp(N, method, MU_INIT_WARM).solve(_guessing(fine, X, U, out.tf), deadline)
-    return refined, f"{out.iterations + refined.iterations} iterations ({out.iterations} on the coarse grid)"
+    ocp = transit_ocp(N, method, MU_INIT_WARM)
+    refined = ocp.solve(_guessing(fine, X, U, out.tf), deadline, FINE_MAX_ITERATIONS)
+    iterations = out.iterations + refined.iterations
+    if refined.outcome == "timeout" and time.monotonic() < deadline:  # the iteration cap, not the deadline
+        X[3:], U = 0.0, np.zeros_like(U)
+        refined = ocp.solve(_guessing(fine, X, U, out.tf), deadline)
+        iterations += refined.iterations
+    return refined, f"{iterations} iterations ({out.iterations} on the coarse grid)"
 
 
 def _guessing(p: OCPInput, X: np.ndarray, U: np.ndarray, tf: float) -> OCPInput:
