@@ -109,8 +109,10 @@ costs about in proportion to N) while a harbour's legs still share a handful of 
 MUMPS_OPTIONS = {"mumps_scaling": 0, "mumps_permuting_scaling": 0}
 """Choice: MUMPS's own scalings off (Ipopt's NLP scaling stays on). Measured (quiet machine, Paper H legs,
 coarse then full solve, OCP s): 5.16 and 4.37 with them, 4.29 and 4.08 without; the iterations are the same."""
-IPOPT_TOL = 1e-6
-"""Choice: Ipopt's convergence tolerance (Paper F gives no other Ipopt option)."""
+IPOPT_TOL = 1e-5
+"""Choice: Ipopt's convergence tolerance (Paper F gives no other Ipopt option). Measured (quiet machine,
+Paper H legs, coarse then full solve, OCP s): 4.09 and 3.84 at 1e-6, 4.02 and 3.60 at 1e-5, the same
+energy to 0.01 Wh; a plan is tracked to about a metre, far coarser than either."""
 IPOPT_MAX_ITER = 1000
 """Choice: a cold start needs several hundred iterations; the deadline stops it earlier."""
 OUTPUT_STEP_S = 0.5
