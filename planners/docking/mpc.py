@@ -11,7 +11,8 @@
 Each replan builds the convex set about the vessel from the map's edges and the current obstacle
 points (lidar), takes it if the previous plan stays feasible in it (Paper G §IV-A), and solves the OCP
 from the measured state (Paper G eq. 10e), warm-started from the previous solution shifted to now, the
-set's faces kept in the rows they had (aligned_rows). A failed solve keeps the previous trajectory in use and reports the failure as the result's status.
+set's faces kept in the rows they had (aligned_rows). A failed solve keeps the previous trajectory in use
+and reports the failure as the result's status.
 Undocking is the same problem towards an undock pose. Pure: no I/O, no clock of its own.
 """
 

@@ -87,7 +87,8 @@ MU_INIT_PATH = 1e-4
 """Choice, not Paper F's 1e-6: Ipopt's mu_init for the coarse solve of Paper F's pipeline, whose guess is
 the search's path at rest (warm_start.straightened). Measured in one solve on the full grid, before
 COARSE_FACTOR (quiet machine, OCP s): Paper H legs 9.9 and 9.9 with the full straightened state at 1e-6,
-7.0 and 5.6 with the path at Ipopt's default, 6.4 and 9.3 with the path at 1e-4; Brattøra's and Ravnkloa's to_berth legs (105-140 s) 12.8, 29.5, 12.3 -> 4.4, 2.4, 4.6 -> 1.8, 1.9, 1.3."""
+7.0 and 5.6 with the path at Ipopt's default, 6.4 and 9.3 with the path at 1e-4; Brattøra's and
+Ravnkloa's to_berth legs (105-140 s) 12.8, 29.5, 12.3 -> 4.4, 2.4, 4.6 -> 1.8, 1.9, 1.3."""
 COARSE_FACTOR = 5
 """Choice: Paper F's stage 2 is first solved on every 5th interval boundary (h about 5 s, its corridor
 regions those of the full grid), from the search's path, and then on the full grid from that solution at

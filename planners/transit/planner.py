@@ -123,7 +123,8 @@ def _coarse_to_fine(fine: OCPInput, deadline: float):
     X_path, U_path = straightened(fine.X_guess[:, every], tuple(a[:, every] for a in fine.half_planes),
                                   fine.tf_guess * COARSE_FACTOR / N)
     coarse = dataclasses.replace(fine, half_planes=tuple(a[:, every] for a in fine.half_planes))
-    out = transit_ocp(N // COARSE_FACTOR, method, MU_INIT_PATH).solve(_guessing(coarse, X_path, U_path, fine.tf_guess), deadline)
+    out = transit_ocp(N // COARSE_FACTOR, method, MU_INIT_PATH).solve(
+        _guessing(coarse, X_path, U_path, fine.tf_guess), deadline)
     if out.outcome != "solved":
         return out, f"{out.iterations} iterations on the coarse grid"
     X, U = resample(*sample_solution(out, method, out.tf / (N * 4)), N)
