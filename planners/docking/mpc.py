@@ -69,7 +69,7 @@ class DockingMPC:
         self.trajectory: Trajectory | None = None
         self._ocp = shared_ocp(problem.weights, transcription)
         self._solution: OcpSolution | None = None
-        self._rows: tuple[np.ndarray, np.ndarray] | None = None  # the set's rows as the last solve had them
+        self._rows: np.ndarray | None = None  # the set's normals (A) in the order the last solve had them
         self._solved_at = -math.inf
         self._tried_at = -math.inf
 
@@ -95,8 +95,8 @@ class DockingMPC:
         x0 = np.concatenate([self._continuous(now, eta), nu])
         A, b = _padded(self.convex_set, config.HALF_PLANES)
         if self._rows is not None:
-            A, b = aligned_rows(A, b, self._rows[0])
-        self._rows = A, b
+            A, b = aligned_rows(A, b, self._rows)
+        self._rows = A
         solution, solve_times = self._solve(now, x0, A, b)
         solve_times["convex_set_s"] = set_s
         if not solution.success:
