@@ -18,7 +18,7 @@ import numpy as np
 
 from planners.transit.clearance import ClearanceRaster
 from planners.transit.config import ARC_SAMPLE_M, BOUNDS, PAPER_C_ACCEPTANCE_M, PRIMITIVE_STEP_S
-from planners.transit.heuristics import SIXTEEN, holonomic_table
+from planners.transit.heuristics import CELL_CORNERS, SIXTEEN, holonomic_table
 from planners.transit.search import turn_at_rest
 from vessel.kinetics import damping
 
@@ -43,9 +43,8 @@ def _descend(grid, start: np.ndarray, goal: np.ndarray, raster: ClearanceRaster)
         return grid.origin + node * grid.grid
 
     corner = np.floor((start - grid.origin) / grid.grid).astype(int)
-    around = [corner + offset for offset in ((0, 0), (0, 1), (1, 0), (1, 1))]
-    around = [n for n in around if np.all(n >= 0) and np.all(n < grid.cost.shape) and np.isfinite(grid.cost[tuple(n)])
-              and _visible(start, at(n), raster)]
+    around = [n for n in corner + CELL_CORNERS if np.all(n >= 0) and np.all(n < grid.cost.shape)
+              and np.isfinite(grid.cost[tuple(n)]) and _visible(start, at(n), raster)]
     if not around:
         return None
     node = min(around, key=lambda n: grid.cost[tuple(n)] + np.hypot(*(at(n) - start)) * grid.cost_per_m)
