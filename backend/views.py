@@ -40,8 +40,9 @@ def trajectory_points(trajectory: Trajectory | None, offset_s: float = 0.0) -> l
 def trajectory_public(trajectory: Trajectory, status: str, solve_time_s: float | None = None,
                       offset_s: float = 0.0) -> TrajectoryPublic:
     """The trajectory with its times less offset_s (a mission's plan: on the bus clock, as `t` of state)."""
-    return TrajectoryPublic(points=trajectory_points(trajectory, offset_s), duration_s=trajectory.duration_s, energy_wh=trajectory.energy_wh,
-                            length_m=trajectory.length_m, solve_time_s=solve_time_s, status=status)
+    return TrajectoryPublic(points=trajectory_points(trajectory, offset_s), duration_s=trajectory.duration_s,
+                            energy_wh=trajectory.energy_wh, length_m=trajectory.length_m, solve_time_s=solve_time_s,
+                            status=status)
 
 
 def convex_set_public(convex: ConvexSet | None) -> ConvexSetPublic:

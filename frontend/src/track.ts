@@ -29,7 +29,7 @@ export class Track {
     this.last = { at, t };
     if (restarted) this.kept.length = 0;
     const end = this.kept[this.kept.length - 1];
-    if (end && distance(end, at) < TRACK_STEP_M) return restarted ? "redrawn" : "none";
+    if (end && distance(end, at) < TRACK_STEP_M) return "none";  // after a restart there is no end yet
     this.kept.push({ north: at.north, east: at.east });
     if (this.kept.length > TRACK_POINTS) {
       this.kept.splice(0, this.kept.length - TRACK_POINTS);
