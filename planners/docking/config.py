@@ -113,7 +113,8 @@ so a small barrier keeps Ipopt from pushing it back into the interior. Cold star
 WARM_BOUND_PUSH = 1e-9
 """Choice: how far Ipopt may move a warm-start point and its multipliers off their bounds."""
 
-MUMPS_OPTIONS = {"mumps_pivot_order": 6, "mumps_scaling": 0, "mumps_permuting_scaling": 0}
-"""Choice, measured on a recorded warm replan (15 iterations each): QAMD ordering with MUMPS's
-scalings off took 12 ms CPU an iteration, against 14-18 ms for AMD, AMF, PORD, METIS or MUMPS's
-automatic choice with its default scaling. Ipopt's own NLP scaling stays on."""
+MUMPS_OPTIONS = {"mumps_pivot_order": 2, "mumps_scaling": 0, "mumps_permuting_scaling": 0}
+"""Choice: AMF ordering with MUMPS's scalings off. Measured on the two slowest warm replans of
+bench.docking (undocking, 17 and 11 iterations, quiet machine): AMF 172 and 113 ms, MUMPS's automatic
+choice 172 / 114, PORD 178 / 116, QAMD 189 / 124, METIS 276 / 190; with MUMPS's default scaling every
+ordering was slower (14-18 ms CPU an iteration against 12). Ipopt's own NLP scaling stays on."""
