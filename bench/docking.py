@@ -1,4 +1,4 @@
-"""Docking MPC: per-replan solve time, warm and cold, p50/p95 (goal: warm p50 <= 50 ms, p95 <= 150 ms),
+"""Docking MPC: per-replan solve time, warm and cold, p50/p95/max (goal: warm p50 <= 50 ms, p95 <= 150 ms),
 and the closed-loop docking time and final errors (issue 6).
 
     python -m bench.docking
@@ -70,7 +70,8 @@ def main() -> None:
 def _report(kind: str, samples: list[tuple[float, float, int]]) -> None:
     wall, cpu, iterations = (np.asarray(column) for column in zip(*samples))
     print(f"  {kind} solves ({len(samples)}): wall p50 {1e3 * np.percentile(wall, 50):6.0f} ms  p95 "
-          f"{1e3 * np.percentile(wall, 95):6.0f} ms | CPU p50 {1e3 * np.percentile(cpu, 50):6.0f} ms  p95 "
+          f"{1e3 * np.percentile(wall, 95):6.0f} ms  max {1e3 * wall.max():6.0f} ms | "
+          f"CPU p50 {1e3 * np.percentile(cpu, 50):6.0f} ms  p95 "
           f"{1e3 * np.percentile(cpu, 95):6.0f} ms | iterations p50 {np.percentile(iterations, 50):.0f}  "
           f"max {iterations.max()}", flush=True)
 

@@ -96,10 +96,19 @@ SOLVER_TIME_LIMIT_S = 5.0
 MAX_ITERATIONS = 1000
 """Choice: Ipopt's iteration limit for a cold start (its default is 3000)."""
 
-WARM_MAX_ITERATIONS = 20
-"""Choice: a warm start still unconverged after this many iterations (p50 3-5, the most that converged
-in bench.docking 16) is abandoned for a start from its shifted primal with the cold start's options
-(about 17 iterations where a cold start takes 52): one warm replan in 150 took 414 iterations, 5 s."""
+WARM_MAX_ITERATIONS = 12
+"""Choice: the iteration budget of a warm replan, which bounds its solve time (10-12 ms an
+iteration). A replan that reaches it still gives the plan if that meets every constraint to
+FEASIBILITY_TOL: suboptimal MPC needs a feasible plan, not an optimal one (Scokaert, Mayne & Rawlings
+1999), and the next replan carries on from it. Else it starts again from its shifted primal with the
+cold start's options (about 17 iterations where a cold start takes 52). Measured in bench.docking:
+warm replans take 2-3 iterations (p50); the first replan off the quay when undocking takes 17 to
+converge (172 ms), and its plan after 12 costs 0.015 % more with the dynamics met to 0.5 mm; with
+the budget no warm replan took more than 148 ms (three runs)."""
+
+FEASIBILITY_TOL = 1e-3
+"""Choice: a plan that meets every constraint to this (m, rad, m/s, or fraction of a limit) is feasible:
+1 mm of collocation defect is far inside SET_MARGIN_M and the DP controller's tracking error."""
 
 WARM_TOL = 1e-5
 """Choice: Ipopt's tolerance for warm replans (its default 1e-8 stays for cold starts): a plan that is

@@ -6,13 +6,15 @@
         .replan(now, eta, nu, obstacle_points) -> PlanResult
         .reference(now) -> TrajectoryPoint | None the plan to track, for the DP controller at 10 Hz
         .convex_set, .trajectory                  the set and the plan in use
+    usable(solution) -> bool                      converged, or feasible at the iteration limit
     aligned_rows(A, b, previous_A) -> (A, b)      a set's rows in the order of the previous set's faces
 
 Each replan builds the convex set about the vessel from the map's edges and the current obstacle
 points (lidar), takes it if the previous plan stays feasible in it (Paper G §IV-A), and solves the OCP
 from the measured state (Paper G eq. 10e), warm-started from the previous solution shifted to now, the
-set's faces kept in the rows they had (aligned_rows). A failed solve keeps the previous trajectory in use
-and reports the failure as the result's status.
+set's faces kept in the rows they had (aligned_rows). A warm solve has an iteration budget: one that
+spends it still gives its plan if that is feasible (usable). A failed solve keeps the previous
+trajectory in use and reports the failure as the result's status.
 Undocking is the same problem towards an undock pose. Pure: no I/O, no clock of its own.
 """
 
@@ -99,7 +101,7 @@ class DockingMPC:
         self._rows = A
         solution, solve_times = self._solve(now, x0, A, b)
         solve_times["convex_set_s"] = set_s
-        if not solution.success:
+        if not usable(solution):
             status = PlanStatus.TIMEOUT if solution.return_status in TIMEOUT_STATUSES else PlanStatus.INFEASIBLE
             return PlanResult(status, None, solution.cost, solve_times=solve_times,
                               message=f"The docking OCP failed ({solution.return_status}); the previous plan stays in use.")
@@ -130,15 +132,15 @@ class DockingMPC:
         return np.array([eta[0], eta[1], planned + wrap_angle(eta[2] - planned)])
 
     def _solve(self, now: float, x0: np.ndarray, A: np.ndarray, b: np.ndarray) -> tuple[OcpSolution, dict[str, float]]:
-        """Warm from the previous solution shifted by the time since it was solved; when that fails,
-        from its shifted primal with the cold start's options; cold when there is none."""
+        """Warm from the previous solution shifted by the time since it was solved; when that gives no
+        usable plan, from its shifted primal with the cold start's options; cold when there is none."""
         times, previous = {}, None
         if self._solution is not None and now - self._solved_at < self.transcription.horizon_s:
             previous = self._solution, (now - self._solved_at) / self.transcription.step_s
             started = time.perf_counter()
             solution = self._ocp.solve(x0, self.goal, A, b, warm=previous[0], shift=previous[1])
             times["ocp_warm_s"] = time.perf_counter() - started
-            if solution.success:
+            if usable(solution):
                 return solution, times
         started = time.perf_counter()
         solution = (self._ocp.solve(x0, self.goal, A, b) if previous is None else
@@ -150,12 +152,22 @@ class DockingMPC:
         """EXACT if the plan ends at the goal, APPROXIMATE (saying how far short) if not."""
         end = solution.x[-1, :3]
         distance, heading = math.hypot(*(end[:2] - self.goal[:2])), abs(wrap_angle(end[2] - self.goal[2]))
-        bent = "" if solution.max_slack <= config.SLACK_TOLERANCE else f" It bends a constraint by {solution.max_slack:.3f}."
+        notes = "" if solution.max_slack <= config.SLACK_TOLERANCE else f" It bends a constraint by {solution.max_slack:.3f}."
+        if not solution.success:
+            notes += (f" It is the solver's iterate at its limit of {solution.iterations} iterations, feasible to "
+                      f"{solution.violation:.0e}; the next replan carries on from it.")
         position_tolerance, heading_tolerance = config.GOAL_TOLERANCE
         if distance <= position_tolerance and heading <= heading_tolerance:
-            return PlanStatus.EXACT, bent.strip()
+            return PlanStatus.EXACT, notes.strip()
         return PlanStatus.APPROXIMATE, (f"The plan ends {distance:.2f} m and {math.degrees(heading):.1f} deg short of the "
-                                        f"goal, which lies outside the reachable convex set.{bent}")
+                                        f"goal, which lies outside the reachable convex set.{notes}")
+
+
+def usable(solution: OcpSolution) -> bool:
+    """Converged, or stopped at the iteration limit on a plan feasible to FEASIBILITY_TOL
+    (config.WARM_MAX_ITERATIONS says why that is enough)."""
+    return solution.success or (solution.return_status == "Maximum_Iterations_Exceeded"
+                                and solution.violation <= config.FEASIBILITY_TOL)
 
 
 def unmapped_points(points: np.ndarray, harbour: HarbourMap) -> np.ndarray:

@@ -56,6 +56,7 @@ class OcpSolution:
     forces: np.ndarray     # (4N+1, 4) N, the input of each sample's interval (held at the end)
     cost: float
     max_slack: float       # largest slack on any node: > 0 means a bent constraint
+    violation: float       # largest violation of any constraint of the NLP (its units: m, rad, m/s, ...)
     return_status: str     # Ipopt's
     success: bool
     iterations: int
@@ -179,10 +180,13 @@ class DockingOCP:
                 result = solver(x0=_shift(warm.w, self._variables, shift), lam_g0=_shift(warm.lam_g, self._constraints, shift),
                                 lam_x0=_shift(warm.lam_x, self._variables, shift), p=p, lbx=self._lbx, lbg=lbg, ubg=ubg)
             stats = solver.stats()
-        return self._solution(*(np.asarray(result[key]).ravel() for key in ("x", "lam_x", "lam_g")),
-                              float(result["f"]), stats)
+        w, g = (np.asarray(result[key]).ravel() for key in ("x", "g"))
+        violation = float(max(np.max(np.maximum(lbg - g, g - ubg)), np.max(self._lbx - w), 0.0))
+        return self._solution(w, *(np.asarray(result[key]).ravel() for key in ("lam_x", "lam_g")),
+                              float(result["f"]), violation, stats)
 
-    def _solution(self, w: np.ndarray, lam_x: np.ndarray, lam_g: np.ndarray, cost: float, stats: dict) -> OcpSolution:
+    def _solution(self, w: np.ndarray, lam_x: np.ndarray, lam_g: np.ndarray, cost: float, violation: float,
+                  stats: dict) -> OcpSolution:
         N, d, h = self.transcription.intervals, self.transcription.degree, self.transcription.step_s
         X, Xc, U, S = (np.asarray(v) for v in self._unpack(w))
         tau_root = collocation_coefficients(d)[0]
@@ -192,7 +196,7 @@ class DockingOCP:
         forces = np.repeat(U, d + 1, axis=1).T
         forces = np.concatenate([forces, forces[-1:]]) * PARAMS.thrusters.force_max
         x_dot = np.asarray(self._model_at_samples(x.T, forces.T)).T
-        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()),
+        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()), violation=violation,
                            return_status=stats["return_status"], success=bool(stats["success"]),
                            iterations=int(stats["iter_count"]), w=w, lam_x=lam_x, lam_g=lam_g)
 

@@ -74,6 +74,31 @@ def test_failed_solve_keeps_the_previous_plan_and_reports_it(mpc, monkeypatch):
     assert mpc.trajectory is first.trajectory
 
 
+def stopped_at_the_iteration_limit(mpc, monkeypatch, **changes):
+    """mpc's solver, its every solve reported as stopped at the iteration limit (with `changes`)."""
+    solve = mpc._ocp.solve
+    monkeypatch.setattr(mpc._ocp, "solve", lambda *a, **k: replace(
+        solve(*a, **k), success=False, return_status="Maximum_Iterations_Exceeded", **changes))
+
+
+def test_a_replan_stopped_at_its_iteration_limit_on_a_feasible_plan_uses_that_plan(mpc, monkeypatch):
+    first = mpc.replan(0.0, START, AT_REST)
+    stopped_at_the_iteration_limit(mpc, monkeypatch)
+    result = mpc.replan(10.0, first.trajectory.sample(10.0).eta, first.trajectory.sample(10.0).nu)
+    assert result and mpc.trajectory is result.trajectory and result.trajectory is not first.trajectory
+    assert "ocp_cold_s" not in result.solve_times
+    assert "iterate at its limit" in result.message
+
+
+def test_a_replan_stopped_at_its_iteration_limit_off_its_constraints_keeps_the_previous_plan(mpc, monkeypatch):
+    first = mpc.replan(0.0, START, AT_REST)
+    stopped_at_the_iteration_limit(mpc, monkeypatch, violation=10 * config.FEASIBILITY_TOL)
+    result = mpc.replan(10.0, first.trajectory.sample(10.0).eta, first.trajectory.sample(10.0).nu)
+    assert result.status is PlanStatus.TIMEOUT and not result
+    assert {"ocp_warm_s", "ocp_cold_s"} <= set(result.solve_times)
+    assert mpc.trajectory is first.trajectory
+
+
 def test_replans_are_due_every_period(brattora):
     mpc = DockingMPC(DockingProblem(brattora, brattora.berths["breakwater_quay"].eta), replan_period_s=1.0)
     assert mpc.due(0.0)

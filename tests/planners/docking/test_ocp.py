@@ -92,6 +92,14 @@ def test_the_shifted_primal_alone_starts_faster_than_cold(ocp, cold):
     assert primal.cost == pytest.approx(again.cost, rel=1e-3)
 
 
+def test_a_warm_start_far_from_the_new_optimum_stops_at_its_budget_and_reports_its_violation(ocp, cold):
+    """The goal moved 20 m: more than the warm budget away from the shifted plan. The iterate it stops at
+    is still off the dynamics and says by how much, so the MPC falls back instead of using it."""
+    capped = ocp.solve(cold.x[20], GOAL + [0.0, -20.0, 0.0], A, b, warm=cold, shift=5)
+    assert capped.return_status == "Maximum_Iterations_Exceeded" and capped.iterations == config.WARM_MAX_ITERATIONS
+    assert cold.violation < 1e-6 and capped.violation > config.FEASIBILITY_TOL
+
+
 def test_shift_moves_each_time_block_and_holds_its_last_column():
     # a 2 x 3 block one column per interval, then a 2 x 1 block not in time, column-major
     blocks = [_Block(0, 2, 3, 1), _Block(6, 2, 1, 0)]
