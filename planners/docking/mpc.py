@@ -152,7 +152,8 @@ class DockingMPC:
         """EXACT if the plan ends at the goal, APPROXIMATE (saying how far short) if not."""
         end = solution.x[-1, :3]
         distance, heading = math.hypot(*(end[:2] - self.goal[:2])), abs(wrap_angle(end[2] - self.goal[2]))
-        notes = "" if solution.max_slack <= config.SLACK_TOLERANCE else f" It bends a constraint by {solution.max_slack:.3f}."
+        notes = ("" if solution.max_slack <= config.SLACK_TOLERANCE
+                 else f" It bends a constraint by {solution.max_slack:.3f}.")
         if not solution.success:
             notes += (f" It is the solver's iterate at its limit of {solution.iterations} iterations, feasible to "
                       f"{solution.violation:.0e}; the next replan carries on from it.")

@@ -196,8 +196,8 @@ class DockingOCP:
         forces = np.repeat(U, d + 1, axis=1).T
         forces = np.concatenate([forces, forces[-1:]]) * PARAMS.thrusters.force_max
         x_dot = np.asarray(self._model_at_samples(x.T, forces.T)).T
-        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()), violation=violation,
-                           return_status=stats["return_status"], success=bool(stats["success"]),
+        return OcpSolution(t=t, x=x, x_dot=x_dot, forces=forces, cost=cost, max_slack=float(S.max()),
+                           violation=violation, return_status=stats["return_status"], success=bool(stats["success"]),
                            iterations=int(stats["iter_count"]), w=w, lam_x=lam_x, lam_g=lam_g)
 
 
