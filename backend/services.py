@@ -7,6 +7,8 @@ from __future__ import annotations
 import asyncio
 import json
 import logging
+import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,10 +33,15 @@ from sim.config import SimConfig
 from sim.lidar import LidarConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
+from vessel.angles import wrap_angle
 
 log = logging.getLogger(__name__)
 
 SIM_REQUEST_TIMEOUT_S = 2.0
+RESET_HEARD_S = 2.0
+"""Choice: how long a reset waits for the vessel's new pose to reach the backend (milliseconds on one machine)."""
+RESET_HEARD_M, RESET_HEARD_RAD = 1.0, math.radians(5.0)
+"""Choice: navigation this near a reset pose is the vessel there (its noise is centimetres)."""
 
 
 class SimUnavailable(RuntimeError):
@@ -127,8 +134,9 @@ class Services:
         """Each nav message makes the vessel's public state once, for every reader and client; once
         a second it also refreshes a running mission's document (its metrics move continuously)."""
         if kind == "nav":
-            state = self.states[vessel] = vessel_state(vessel, self.telemetry, self.harbour, self.runner)
+            state = vessel_state(vessel, self.telemetry, self.harbour, self.runner)
             self.state_json[vessel] = state.model_dump_json().encode()
+            self.states[vessel] = state  # after its JSON, which a GET reads: await_pose reads this
             payload = {"type": "state", **state.model_dump(mode="json")}
             mission = self.runner.current(vessel)
             if mission is not None and mission.running and round(message.t * 10) % 10 == 0:
@@ -163,6 +171,26 @@ class Services:
         except TimeoutError as error:
             raise SimUnavailable(f"The simulator did not answer within {SIM_REQUEST_TIMEOUT_S:g} s; "
                                  "is it running?") from error
+
+    def await_pose(self, vessel: str, eta: np.ndarray) -> None:
+        """Wait, bounded, until the public state and the mission runner both have `vessel` at pose `eta`:
+        the simulator acknowledges a reset before its new navigation reaches them, and a mission
+        created in between would start from the old pose."""
+        def near(north: float, east: float, psi: float) -> bool:
+            return (math.hypot(north - eta[0], east - eta[1]) <= RESET_HEARD_M
+                    and abs(wrap_angle(psi - eta[2])) <= RESET_HEARD_RAD)
+
+        def heard() -> bool:
+            state, nav = self.states.get(vessel), self.runner.nav(vessel)
+            return (state is not None and nav is not None and near(state.pose.north, state.pose.east, state.pose.psi)
+                    and near(nav.north, nav.east, nav.psi))
+
+        deadline = time.monotonic() + RESET_HEARD_S
+        while not heard():
+            if time.monotonic() > deadline:
+                raise SimUnavailable(f"The simulator reset '{vessel}', but its new pose did not reach the backend "
+                                     f"within {RESET_HEARD_S:g} s; is the bus up?")
+            time.sleep(0.005)
 
     def close(self) -> None:
         # The archive first: a mission the runner's shutdown cuts short is kept as under way, so the

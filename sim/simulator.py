@@ -160,6 +160,7 @@ class Simulator:
                 return self._reply(f"Unknown vessel {request.vessel!r}; known: {', '.join(self.vessels)}.")
             vessel.state = SimState(eta=np.array([request.north, request.east, request.psi]))
             vessel.cmd = ThrusterCmd()
+            self._publish_nav(request.vessel)  # now, not at the next output step: the backend awaits it
         elif isinstance(request, AddTarget):
             if request.id in self.traffic or request.id in self.vessels:
                 return self._reply(f"A vessel named '{request.id}' is already in the world; choose another id.")
@@ -202,12 +203,17 @@ class Simulator:
             TargetState(id=t.id, north=t.north, east=t.east, course=t.course, speed=t.speed, length=t.length,
                         beam=t.beam) for t in self.traffic.values()))
 
+    def _publish_nav(self, vessel: str) -> None:
+        if self.bus is not None:
+            self.bus.publish(keys.nav(vessel), measure(self.t, self.vessels[vessel].state, self.config.gnss_noise,
+                                                       self._nav_rng))
+
     def _publish_outputs(self) -> None:
         if self.bus is None:
             return
         for vid, vessel in self.vessels.items():
             state = vessel.state
-            self.bus.publish(keys.nav(vid), measure(self.t, state, self.config.gnss_noise, self._nav_rng))
+            self._publish_nav(vid)
             self.bus.publish(keys.actuators_state(vid), ActuatorState(t=self.t, thrusters=tuple(
                 ThrusterState(force=f, azimuth=a, rpm=n)
                 for f, a, n in zip(state.thrust, state.azimuth, state.rpm))))

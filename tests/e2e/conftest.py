@@ -4,7 +4,6 @@ Screenshots go to tests/e2e/artifacts/ for a person to look at."""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import httpx
@@ -17,8 +16,6 @@ from tests.utils.waiting import wait_for
 
 OPERATOR, OBSERVER = "e2e-operator", "e2e-observer"
 VESSEL = "milliampere"
-RESET_M = 1.0
-"""Choice: the state is at a reset pose when within this of it (navigation noise is centimetres)."""
 ARTIFACTS = Path(__file__).parent / "artifacts"
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
@@ -52,14 +49,8 @@ class Backend:
         if pose is None:
             first_berth = next(f for f in self.harbour()["features"] if f["properties"]["kind"] == "berth")
             self.api.post("/sim/reset", json={"vessel": VESSEL, "berth": first_berth["properties"]["id"]}).raise_for_status()
-            north, east = first_berth["geometry"]["coordinates"]  # the NED frame's [north, east]
         else:
             self.api.post("/sim/reset", json={"vessel": VESSEL, "pose": pose}).raise_for_status()
-            north, east = pose["north"], pose["east"]
-        # The simulator has acknowledged the reset, but the backend's state is the last navigation message
-        # until the next one: a mission created now would start from the pose before it.
-        wait_for(lambda: math.hypot(self.state()["pose"]["north"] - north, self.state()["pose"]["east"] - east) < RESET_M,
-                 timeout_s=10.0, what="the vessel's state at the reset pose")
 
     def map_id(self) -> str:
         """The harbour map the backend runs."""

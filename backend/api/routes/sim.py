@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
@@ -51,7 +52,8 @@ def set_wind(body: WindPublic, services: ServicesDep, _role: CurrentOperator) ->
 
 @router.post("/reset", response_model=ClockPublic)
 def reset(body: SimReset, services: ServicesDep, _role: CurrentOperator) -> ClockPublic:
-    """Put a vessel at rest at a pose or a berth of the map, thrusters idle."""
+    """Put a vessel at rest at a pose or a berth of the map, thrusters idle; it returns once the
+    vessel's state shows the pose, so a mission created next starts from there."""
     harbour = services.harbour
     if body.vessel not in services.telemetry.vessels:
         raise HTTPException(status.HTTP_404_NOT_FOUND,
@@ -68,7 +70,9 @@ def reset(body: SimReset, services: ServicesDep, _role: CurrentOperator) -> Cloc
             raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT,
                                 f"The pose ({north:g}, {east:g}) puts the hull on land or outside map "
                                 f"'{harbour.id}'; choose a pose in water.")
-    return _clock(_checked(services.sim_request(ResetVessel(vessel=body.vessel, north=north, east=east, psi=psi))))
+    reply = _checked(services.sim_request(ResetVessel(vessel=body.vessel, north=north, east=east, psi=psi)))
+    services.await_pose(body.vessel, np.array([north, east, psi]))
+    return _clock(reply)
 
 
 @router.get("/traffic", response_model=list[TargetPublic])

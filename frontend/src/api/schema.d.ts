@@ -270,7 +270,8 @@ export interface paths {
         put?: never;
         /**
          * Reset
-         * @description Put a vessel at rest at a pose or a berth of the map, thrusters idle.
+         * @description Put a vessel at rest at a pose or a berth of the map, thrusters idle; it returns once the
+         *     vessel's state shows the pose, so a mission created next starts from there.
          */
         post: operations["reset_api_v1_sim_reset_post"];
         delete?: never;

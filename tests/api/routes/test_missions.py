@@ -80,9 +80,7 @@ def test_start_crossing(api, operator, observer):
 def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
     """A waypoint mission waits for its first leg's plan after the start, as Transit1 does in a crossing."""
     api.post("/api/v1/sim/reset", json={"vessel": V, "pose": {"north": -155.0, "east": -430.0, "heading_deg": 0.0}},
-             headers=operator)
-    wait_for(lambda: abs(api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["pose"]["north"] + 155.0)
-             < 0.5, what="the vessel in open water")
+             headers=operator).raise_for_status()
     waypoints = [{"north": -120.0, "east": -430.0, "heading_deg": 0.0}, {"north": -120.0, "east": -400.0, "heading_deg": 90.0}]
     mission_id = create(api, operator, kind="waypoints", waypoints=waypoints).json()["id"]
     assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
@@ -98,9 +96,7 @@ def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
 def test_a_running_mission_gives_its_plan_on_the_bus_clock(api, operator, observer):
     """The plan's times are bus times, as the state's `t`, so a console can tell the time left."""
     api.post("/api/v1/sim/reset", json={"vessel": V, "pose": {"north": -155.0, "east": -430.0, "heading_deg": 0.0}},
-             headers=operator)
-    wait_for(lambda: abs(api.get(f"/api/v1/vessels/{V}/state", headers=observer).json()["pose"]["north"] + 155.0)
-             < 0.5, what="the vessel in open water")
+             headers=operator).raise_for_status()
     waypoints = [{"north": -120.0, "east": -430.0, "heading_deg": 0.0}]
     mission_id = create(api, operator, kind="waypoints", waypoints=waypoints).json()["id"]
     assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200

@@ -4,7 +4,6 @@ import time
 
 import pytest
 
-from tests.utils.waiting import wait_for
 
 
 def test_get_clock_advances(client, observer):
@@ -85,7 +84,25 @@ def test_reset_invalid(client, operator, observer, body, status, detail):
 def test_reset_to_a_berth(client, operator, observer):
     assert client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "berth": "breakwater_quay"},
                        headers=operator).status_code == 200
-    state = wait_for(lambda: (s := client.get("/api/v1/vessels/milliampere/state", headers=observer).json())
-                     ["pose"]["east"] < -70 and s, what="the vessel at the breakwater berth")
+    state = client.get("/api/v1/vessels/milliampere/state", headers=observer).json()
     assert state["pose"]["north"] == pytest.approx(51.71, abs=0.05)
     assert state["pose"]["heading_deg"] == pytest.approx(138.7, abs=0.5)
+
+
+def test_a_reset_whose_pose_never_reaches_the_backend_says_so(client, operator, monkeypatch):
+    monkeypatch.setattr("backend.services.RESET_HEARD_S", 0.2)
+    monkeypatch.setattr(client.app.state.services.runner, "nav", lambda vessel: None)  # the runner hears nothing
+    response = client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "berth": "breakwater_quay"},
+                           headers=operator)
+    assert response.status_code == 503 and response.json() == {"detail": (
+        "The simulator reset 'milliampere', but its new pose did not reach the backend within 0.2 s; is the bus up?")}
+
+
+def test_a_reset_returns_once_the_mission_runner_has_heard_the_new_pose(client, operator, monkeypatch):
+    runner, deaf_until = client.app.state.services.runner, time.monotonic() + 0.3
+    nav = runner.nav
+    monkeypatch.setattr(runner, "nav", lambda vessel: None if time.monotonic() < deaf_until else nav(vessel))
+    response = client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "berth": "breakwater_quay"},
+                           headers=operator)
+    assert response.status_code == 200 and time.monotonic() >= deaf_until
+    assert nav("milliampere").north == pytest.approx(51.71, abs=0.05)

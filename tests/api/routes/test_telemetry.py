@@ -113,8 +113,8 @@ def test_situations_reach_the_stream_while_a_transit_meets_traffic(client, opera
     services = client.app.state.services
     services.runner.planners = fake_planners(services.harbour)
     start = {"north": 74.5, "east": -94.0, "heading_deg": -124.3}
-    client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "pose": start}, headers=operator)
-    wait_for(lambda: abs(services.runner.nav("milliampere").north - 74.5) < 1.0, what="the vessel at its new pose")
+    reset = client.post("/api/v1/sim/reset", json={"vessel": "milliampere", "pose": start}, headers=operator)
+    assert reset.status_code == 200
     boat = {"id": "ho", "pose": {"north": -60.0, "east": -292.0, "heading_deg": 55.7}, "speed": 1.5,
             "course_deg": 55.7, "length_m": 10.0}
     assert client.post("/api/v1/sim/traffic", json=boat, headers=operator).status_code == 201

@@ -7,7 +7,6 @@ import pytest
 from backend.api.deps import Role
 from backend.api.routes.vessels import get_vessel_state
 from backend.telemetry import VesselTelemetry
-from tests.utils.waiting import wait_for
 
 
 def test_list_vessels(client, observer):
@@ -15,16 +14,12 @@ def test_list_vessels(client, observer):
     assert response.status_code == 200 and response.json() == ["milliampere"]
 
 
-def test_vessel_state_comes_from_the_bus(client, observer, operator):
+def test_vessel_state_comes_from_the_bus_and_shows_a_reset_once_it_returns(client, observer, operator):
     reset = {"vessel": "milliampere", "pose": {"north": 80.0, "east": -10.0, "heading_deg": -135.0}}
     assert client.post("/api/v1/sim/reset", json=reset, headers=operator).status_code == 200
-
-    def moved():
-        r = client.get("/api/v1/vessels/milliampere/state", headers=observer)
-        return r.json() if r.status_code == 200 and abs(r.json()["pose"]["north"] - 80.0) < 0.05 else None
-
-    state = wait_for(moved, what="the reset pose on the bus")
+    state = client.get("/api/v1/vessels/milliampere/state", headers=observer).json()
     pose = state["pose"]
+    assert pose["north"] == pytest.approx(80.0, abs=0.05)
     assert pose["east"] == pytest.approx(-10.0, abs=0.05) and pose["heading_deg"] == pytest.approx(225.0, abs=0.5)
     # 80 m north and 10 m west of the map origin at 63.44 N, 10.40 E
     assert pose["lat"] == pytest.approx(63.44 + 80.0 / 111_600, abs=2e-6)
