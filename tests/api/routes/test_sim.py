@@ -5,7 +5,6 @@ import time
 import pytest
 
 
-
 def test_get_clock_advances(client, observer):
     first = client.get("/api/v1/sim", headers=observer).json()
     assert first["time_scale"] == 10.0 and first["running"] is True
