@@ -81,7 +81,8 @@ NAV_LOST_FAIL_S = 30.0
 """Choice: navigation lost for this long fails the mission (the vessel keeps holding)."""
 
 PHASE_TIMEOUT_S = {"undock": 300.0, "dock": 300.0, "reorient": 180.0, "connect": 300.0}
-"""Choice: sim seconds a phase may take before the mission fails. A transit may take its planned
+"""Choice: sim seconds a phase may take to arrive before the mission fails (waiting after that for the
+next phase to admit it, as for a transit's plan, does not count). A transit may take its planned
 duration plus TRANSIT_TIMEOUT_MARGIN_S."""
 
 TRANSIT_TIMEOUT_MARGIN_S = 120.0

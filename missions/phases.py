@@ -89,11 +89,12 @@ class Phase:
 
     def __init__(self):
         self.entered_t = 0.0
+        self.arrived = False
 
     def enter(self, ctx: Context) -> Refusal | None:
         refusal = self.check(ctx)
         if refusal is None:
-            self.entered_t = ctx.now
+            self.entered_t, self.arrived = ctx.now, False
             self._enter(ctx)
         return refusal
 
@@ -103,9 +104,14 @@ class Phase:
         return self._check(ctx)
 
     def update(self, ctx: Context) -> Step:
-        if self.timeout_s is not None and ctx.now - self.entered_t > self.timeout_s:
+        """The phase's step; its timeout counts until it has arrived. Past that it waits for the next
+        phase to admit it, as Undock waits for Transit1's plan (Paper H's join), and the planner's own
+        deadline bounds that wait: a plan slow in wall time must not fail a phase done long ago."""
+        if self.timeout_s is not None and not self.arrived and ctx.now - self.entered_t > self.timeout_s:
             return Step(trigger="fail", reason=f"{self.name}: not done within {self.timeout_s:g} s.")
-        return self._update(ctx)
+        step = self._update(ctx)
+        self.arrived = self.arrived or step.trigger == "arrived"
+        return step
 
     def exit(self, ctx: Context) -> None:
         """Leave the phase; a job still running is left to finish unseen."""

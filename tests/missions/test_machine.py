@@ -9,6 +9,7 @@ import threading
 
 import pytest
 
+from missions import config
 from missions.legs import crossing_legs, waypoint_legs
 from missions.machine import all_transitions, mission_states, mission_transitions
 from planners.types import PlanStatus
@@ -97,14 +98,16 @@ def test_a_waypoint_mission_refuses_to_start_without_navigation(kinematic):
 
 
 def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
-    """Transit1 refuses until its plan is in (Paper H's join): Undock stays, holding the undock pose."""
+    """Transit1 refuses until its plan is in (Paper H's join): Undock stays, holding the undock pose,
+    past its own timeout, which stopped counting when it arrived (the planner's deadline bounds the wait)."""
     release, plan = threading.Event(), FakeTransit(ravnkloa)
     vessel = kinematic(transit=lambda request: release.wait(10.0) and plan(request))
     vessel.mission.ctx.lockstep = False  # real time: the plan is in when it is done, not at a set instant
     events = []
     vessel.mission.listeners.append(lambda _mission, event: events.append(event.message))
     vessel.start()
-    assert not vessel.run_until(lambda: vessel.mission.state != "Undock" and vessel.mission.state != "Ready", 200.0)
+    waited_s = config.PHASE_TIMEOUT_S["undock"] + 100.0
+    assert not vessel.run_until(lambda: vessel.mission.state != "Undock" and vessel.mission.state != "Ready", waited_s)
     undock = vessel.mission.active["phase"]
     assert vessel.mission.state == "Undock" and undock.trajectory is not None
     assert math.dist(vessel.eta[:2], RIVER_UNDOCK[:2]) < 0.01  # arrived, and waiting there
