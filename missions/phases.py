@@ -241,7 +241,8 @@ class Connect(DockingPhase):
 
     def _check(self, ctx: Context) -> Refusal | None:
         if self.transit.state not in ctx.plans:
-            return Refusal(f"Connect: the {self.transit.name} plan it joins is not ready.")
+            return Refusal(f"Connect waits for the {self.transit.name} plan it joins; "
+                           "the transit planner is still at work.")
         return None
 
     def _enter(self, ctx: Context) -> None:
@@ -309,7 +310,7 @@ class Transit(Phase):
 
     def _check(self, ctx: Context) -> Refusal | None:
         if self.leg.state not in ctx.plans:
-            return Refusal(f"{self.name}: the transit plan is not ready.")
+            return Refusal(f"{self.name} waits for its plan; the transit planner is still at work.")
         return None
 
     def _enter(self, ctx: Context) -> None:

@@ -74,8 +74,8 @@ def kinematic(ravnkloa):
 REFUSALS = {
     "undock": "Undock: the undock pose is on land or outside the map.",
     "dock": "Dock: the berth pose is on land or outside the map.",
-    "transit_1": "Transit1: the transit plan is not ready.",
-    "connect": "Connect: the Transit1 plan it joins is not ready.",
+    "transit_1": "Transit1 waits for its plan; the transit planner is still at work.",
+    "connect": "Connect waits for the Transit1 plan it joins; the transit planner is still at work.",
     "reorient": "Reorient: navigation is lost, so the vessel's pose is unknown.",
 }
 
@@ -111,7 +111,8 @@ def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
     undock = vessel.mission.active["phase"]
     assert vessel.mission.state == "Undock" and undock.trajectory is not None
     assert math.dist(vessel.eta[:2], RIVER_UNDOCK[:2]) < 0.01  # arrived, and waiting there
-    assert events.count("Transit1: the transit plan is not ready.") == 1  # said once, not at 10 Hz
+    # said once, not at 10 Hz
+    assert events.count("Transit1 waits for its plan; the transit planner is still at work.") == 1
     release.set()
     # The plan comes from a worker thread in wall time; tick on (0.1 s a poll) until it is taken in.
     assert wait_for(lambda: vessel.run_until(lambda: vessel.mission.state == "Transit1", 0.1), timeout_s=10.0,
