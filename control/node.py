@@ -12,7 +12,8 @@ on the vessel's event key:
     HOLD_NO_NAV  no navigation for > STALE_AFTER_S: hold the last known pose as if at rest there,
                  so only the integral's disturbance estimate acts, not a stale velocity error
     IDLE         the vessel mode (`ferry/{vessel}/mode`) is idle: hold the pose where this began,
-                 whatever references still arrive
+                 whatever references still arrive; on a switch to auto, until the first reference
+                 (for up to STALE_AFTER_S)
     MANUAL       the vessel mode is safe: no DP; a dead-man command (`ferry/{vessel}/manual`) is
                  allocated as it is for its hold_s from the first tick that has it (vessel time, so
                  the sender's clock does not matter), otherwise the thrusters idle at zero force
@@ -64,6 +65,7 @@ class ControlNode:
         self._nav: Nav | None = None
         self._references: deque[Reference] = deque(maxlen=REFERENCES_KEPT)
         self._vessel_mode = "auto"
+        self._auto_since: float | None = None  # bus time the vessel mode last turned auto (None: from the start)
         self._manual: ManualCommand | None = None
         self._manual_since: float | None = None
         self._next_tick = 0.0
@@ -102,6 +104,8 @@ class ControlNode:
         with self._lock:
             if mode.mode != self._vessel_mode:
                 self._manual = None  # a command given in an earlier safe mode must not act in a later one
+                if mode.mode == "auto":
+                    self._auto_since = mode.t
             self._vessel_mode = mode.mode
 
     @property
@@ -141,6 +145,7 @@ class ControlNode:
         first navigation arrives, unless in safe mode, which needs no navigation)."""
         with self._lock:
             nav, reference, vessel_mode, manual = self._nav, self._reference_at(now), self._vessel_mode, self._manual
+            auto_since = self._auto_since
         if vessel_mode == "safe":
             return self._manual_step(now, manual)
         if nav is None:
@@ -151,10 +156,14 @@ class ControlNode:
             mode, nu = Mode.HOLD_NO_NAV, np.zeros(3)
         elif vessel_mode == "idle":
             mode = Mode.IDLE
-        elif reference is None or now - reference.t > STALE_AFTER_S:
-            mode = Mode.HOLD
-        else:
+        elif reference is not None and now - reference.t <= STALE_AFTER_S:
             mode = Mode.TRACK
+        elif self.mode is Mode.IDLE and auto_since is not None and now - auto_since <= STALE_AFTER_S:
+            # A mission has just started: its first reference is a tick away, so the idle hold goes on,
+            # unannounced, rather than a "no reference for more than 1 s" that is not so.
+            mode = Mode.IDLE
+        else:
+            mode = Mode.HOLD
         jumped = self._last_eta is not None and np.hypot(*(eta[:2] - self._last_eta[:2])) > NAV_JUMP_M
         self._last_eta = eta
         if jumped:

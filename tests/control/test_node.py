@@ -170,6 +170,37 @@ def test_idle_holds_where_it_began_whatever_references_arrive(recording):
     np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)
 
 
+def switch_from_idle_to_auto(bus: RecordingBus) -> None:
+    """Idle at t = 0, then a mission starts: auto from t = 0.1, no reference yet."""
+    bus.deliver(keys.mode(V), VesselMode(t=0.0, mode="idle"))
+    bus.deliver(keys.nav(V), nav_at(0.0))
+    bus.tick(0.0)
+    bus.deliver(keys.mode(V), VesselMode(t=0.1, mode="auto"))
+
+
+def test_a_mission_start_tracks_its_first_reference_without_announcing_a_hold(recording):
+    bus, node = recording
+    switch_from_idle_to_auto(bus)
+    bus.deliver(keys.nav(V), nav_at(0.1))
+    bus.tick(0.1)  # the runner's first reference is still on its way
+    assert node.mode is Mode.IDLE
+    bus.deliver(keys.reference(V), Reference(t=0.2, north=2.0, east=0.0, psi=0.0))
+    bus.deliver(keys.nav(V), nav_at(0.2))
+    bus.tick(0.2)
+    assert node.mode is Mode.TRACK and events(bus) == [Mode.IDLE.value, Mode.TRACK.value]
+
+
+def test_a_mission_start_with_no_reference_for_more_than_a_second_holds_and_says_so(recording):
+    bus, node = recording
+    switch_from_idle_to_auto(bus)
+    for k in range(1, 13):
+        t = round(0.1 * k, 1)
+        bus.deliver(keys.nav(V), nav_at(t))
+        bus.tick(t)
+    assert node.mode is Mode.HOLD and events(bus) == [Mode.IDLE.value, Mode.HOLD.value]
+    assert next(e.t for e in bus.published[keys.event(V)] if e.message == Mode.HOLD.value) == pytest.approx(1.2)
+
+
 def test_safe_mode_allocates_a_live_manual_command_then_idles_the_thrusters(recording):
     bus, node = recording
     bus.deliver(keys.reference(V), Reference(t=0.0, north=50.0, east=0.0, psi=0.0))
