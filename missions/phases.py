@@ -131,13 +131,23 @@ class Phase:
 
 
 class Ready(Phase):
-    """Table II: "loitering, ready for crossing". The vessel idles (DP holds it) until started."""
+    """Table II: "loitering, ready for crossing". The vessel idles (DP holds it) until started. Once
+    started, it holds where it was while the first phase refuses (a waypoint mission's Transit1 waits
+    for its plan): the DP node tracks that hold instead of reporting that no reference comes."""
 
     name = "Ready"
     needs_nav = False
 
+    def __init__(self):
+        super().__init__()
+        self.hold: Setpoint | None = None
+
     def _update(self, ctx: Context) -> Step:
-        return Step(trigger="arrived") if ctx.started else Step()
+        if not ctx.started:
+            return Step()
+        if self.hold is None:
+            self.hold = Setpoint.hold(ctx.eta)
+        return Step(self.hold, trigger="arrived")
 
 
 class Finished(Phase):

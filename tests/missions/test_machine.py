@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import threading
 
+import numpy as np
 import pytest
 
 from missions import config
@@ -95,6 +96,20 @@ def test_a_waypoint_mission_refuses_to_start_without_navigation(kinematic):
     vessel.mission.ctx.nav = None
     assert vessel.mission.start(0.0, None).reason == "PlanTransit: navigation is lost, so the vessel's pose is unknown."
     assert vessel.mission.state == "Ready" and vessel.mission.started_t is None
+
+
+def test_a_started_waypoint_mission_holds_where_it_started_while_its_first_plan_is_made(ravnkloa, kinematic):
+    """Ready, started, while Transit1 refuses: a hold setpoint at the start pose goes to the DP node,
+    so it tracks a reference rather than reporting none."""
+    release, plan = threading.Event(), FakeTransit(ravnkloa)
+    vessel = kinematic(legs=waypoint_legs([(0.0, 0.0, 0.0)]),
+                       transit=lambda request: release.wait(10.0) and plan(request))
+    vessel.mission.ctx.lockstep = False
+    assert vessel.start() is None
+    setpoints = [vessel.mission.tick(round(0.1 * k, 1), vessel.nav()) for k in range(1, 11)]
+    assert vessel.mission.state == "Ready"
+    assert all(s is not None and np.allclose(s.eta, RIVER_START) and not s.nu.any() for s in setpoints)
+    release.set()
 
 
 def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
