@@ -26,6 +26,7 @@ from tests.utils.docking import run_docking
 START = np.array([20.0, -45.0, math.radians(45.0)])
 UNDOCK = np.array([80.0, -10.0, math.radians(-135.0)])  # Paper H Table III
 DURATION_S = 150.0
+WARM_GOAL_MS = (50.0, 150.0)  # issue 6: a warm replan's p50 and p95
 
 
 def scenarios():
@@ -63,8 +64,12 @@ def main() -> None:
         print(f"{name}: docked (within 0.3 m, 3 deg, 0.05 m/s for good) at "
               f"{'never' if docked is None else f'{docked:.1f} s'}; final error {position:.3f} m, {heading:.2f} deg, "
               f"{speed:.3f} m/s; min clearance {min(run.clearance_m):.2f} m; {len(run.results)} replans", flush=True)
-        _report("warm", samples.pop("warm"))
+        warm = samples.pop("warm")
+        _report("warm", warm)
         _report("cold", samples.pop("cold"))
+        p50, p95 = np.percentile([1e3 * wall for wall, _, _ in warm], [50, 95])
+        print(f"  warm goal p50 <= {WARM_GOAL_MS[0]:g} ms, p95 <= {WARM_GOAL_MS[1]:g} ms: "
+              f"{'met' if p50 <= WARM_GOAL_MS[0] and p95 <= WARM_GOAL_MS[1] else 'missed'}", flush=True)
 
 
 def _report(kind: str, samples: list[tuple[float, float, int]]) -> None:
