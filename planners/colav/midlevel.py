@@ -26,7 +26,6 @@ from planners.colav.types import Situation, TargetSituation, TargetTrack
 from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 
-TIMEOUT_STATUSES = {"Maximum_CpuTime_Exceeded", "Maximum_Iterations_Exceeded", "Maximum_WallTime_Exceeded"}
 FAR_M = 1e4
 """An unused slot's target sits this far away, switched off as well (its rows are multiplied by 0)."""
 
@@ -103,7 +102,7 @@ class MidLevelMPC:
         # Wall time, and the CPU time that the shared cores' load does not inflate.
         times = {"mid_s": time.perf_counter() - started, "mid_cpu_s": time.process_time() - cpu}
         if not solution.success:
-            status = PlanStatus.TIMEOUT if solution.return_status in TIMEOUT_STATUSES else PlanStatus.INFEASIBLE
+            status = PlanStatus.after_ipopt(solution.return_status)
             return PlanResult(status, self.trajectory, solution.cost, solve_times=times,
                               message=f"The mid-level NLP failed ({solution.return_status}); the previous plan stays in use.")
         self._solution, self._solved_at, self._states = solution, now, states

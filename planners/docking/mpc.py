@@ -40,7 +40,6 @@ from vessel.footprint import footprint_ned
 from vessel.params import PARAMS
 from vessel.thrusters import thrust_matrix
 
-TIMEOUT_STATUSES = {"Maximum_CpuTime_Exceeded", "Maximum_Iterations_Exceeded", "Maximum_WallTime_Exceeded"}
 NO_POINTS = np.empty((0, 2))
 
 
@@ -102,7 +101,7 @@ class DockingMPC:
         solution, solve_times = self._solve(now, x0, A, b)
         solve_times["convex_set_s"] = set_s
         if not usable(solution):
-            status = PlanStatus.TIMEOUT if solution.return_status in TIMEOUT_STATUSES else PlanStatus.INFEASIBLE
+            status = PlanStatus.after_ipopt(solution.return_status)
             return PlanResult(status, None, solution.cost, solve_times=solve_times,
                               message=f"The docking OCP failed ({solution.return_status}); the previous plan stays in use.")
         self._solution, self._solved_at = solution, now

@@ -29,6 +29,7 @@ from planners.transit.cost import stage_cost
 from planners.transit.model import bound_velocity_and_force, planning_dynamics
 from planners.transit.transcription import (Collocation, Method, collocation_states, discretize,
                                             set_state_guess)
+from planners.types import IPOPT_LIMITS
 
 
 @dataclass(frozen=True)
@@ -151,8 +152,7 @@ class TransitOCP:
             value = opti.debug.value
             stop = opti.stats().get("return_status")
             # PlanStatus.TIMEOUT: "the deadline or iteration limit came first"
-            outcome = "timeout" if stop in ("User_Requested_Stop", "Maximum_Iterations_Exceeded",
-                                            "Maximum_CpuTime_Exceeded", "Maximum_WallTime_Exceeded") else "failed"
+            outcome = "timeout" if stop == "User_Requested_Stop" or stop in IPOPT_LIMITS else "failed"
         solve_s = time.perf_counter() - started
         return OCPOutput(outcome, float(value(self.tf)), np.atleast_2d(value(self.X)), np.atleast_2d(value(self.U)),
                          tuple(collocation_states(self.d, np.atleast_2d(value(self.d.Xc)))) if self.d.Xc is not None else (),
