@@ -64,21 +64,22 @@ def main() -> None:
         print(f"{name}: docked (within 0.3 m, 3 deg, 0.05 m/s for good) at "
               f"{'never' if docked is None else f'{docked:.1f} s'}; final error {position:.3f} m, {heading:.2f} deg, "
               f"{speed:.3f} m/s; min clearance {min(run.clearance_m):.2f} m; {len(run.results)} replans", flush=True)
-        warm = samples.pop("warm")
-        _report("warm", warm)
+        p50, p95 = _report("warm", samples.pop("warm"))
         _report("cold", samples.pop("cold"))
-        p50, p95 = np.percentile([1e3 * wall for wall, _, _ in warm], [50, 95])
         print(f"  warm goal p50 <= {WARM_GOAL_MS[0]:g} ms, p95 <= {WARM_GOAL_MS[1]:g} ms: "
               f"{'met' if p50 <= WARM_GOAL_MS[0] and p95 <= WARM_GOAL_MS[1] else 'missed'}", flush=True)
 
 
-def _report(kind: str, samples: list[tuple[float, float, int]]) -> None:
+def _report(kind: str, samples: list[tuple[float, float, int]]) -> tuple[float, float]:
+    """Prints the solves' figures; returns their wall p50 and p95 in ms."""
     wall, cpu, iterations = (np.asarray(column) for column in zip(*samples))
-    print(f"  {kind} solves ({len(samples)}): wall p50 {1e3 * np.percentile(wall, 50):6.0f} ms  p95 "
-          f"{1e3 * np.percentile(wall, 95):6.0f} ms  max {1e3 * wall.max():6.0f} ms | "
+    p50, p95 = 1e3 * np.percentile(wall, [50, 95])
+    print(f"  {kind} solves ({len(samples)}): wall p50 {p50:6.0f} ms  p95 {p95:6.0f} ms  "
+          f"max {1e3 * wall.max():6.0f} ms | "
           f"CPU p50 {1e3 * np.percentile(cpu, 50):6.0f} ms  p95 "
           f"{1e3 * np.percentile(cpu, 95):6.0f} ms | iterations p50 {np.percentile(iterations, 50):.0f}  "
           f"max {iterations.max()}", flush=True)
+    return p50, p95
 
 
 if __name__ == "__main__":
