@@ -10,6 +10,8 @@ import { formatLatLon, formatNed } from "../format";
 export class MapView {
   readonly map: L.Map;
   readonly frame: LocalFrame;
+  private readonly clickHandlers: ((at: Ned) => void)[] = [];
+  private pick: ((at: Ned | null) => void) | null = null;
 
   constructor(element: HTMLElement, origin: LatLon) {
     this.frame = new LocalFrame(origin);
@@ -26,6 +28,35 @@ export class MapView {
     new NorthArrow({ position: "topright" }).addTo(this.map);
     new CursorReadout(this, { position: "bottomright" }).addTo(this.map);
     this.map.setView(this.toLatLng({ north: 0, east: 0 }), 17);
+    // One click, one meaning: while a point is being picked it is that point, not also a waypoint.
+    this.map.on("click", (event: L.LeafletMouseEvent) => {
+      const at = this.toNed(event.latlng);
+      if (this.pick) this.endPick(at);
+      else this.clickHandlers.forEach((handler) => handler(at));
+    });
+  }
+
+  /** Call `handler` with each click on the map that is not picking a point. */
+  onClick(handler: (at: Ned) => void): void {
+    this.clickHandlers.push(handler);
+  }
+
+  /** The next click on the map, in NED; null when cancelled (cancelPick, or another pick). */
+  pickPoint(): Promise<Ned | null> {
+    this.endPick(null);
+    this.map.getContainer().classList.add("picking");
+    return new Promise((resolve) => (this.pick = resolve));
+  }
+
+  cancelPick(): void {
+    this.endPick(null);
+  }
+
+  private endPick(at: Ned | null): void {
+    const pick = this.pick;
+    this.pick = null;
+    this.map.getContainer().classList.remove("picking");
+    pick?.(at);
   }
 
   toLatLng(p: Ned): L.LatLng {

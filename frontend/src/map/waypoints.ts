@@ -23,7 +23,7 @@ export class WaypointLayer {
     this.line = L.polyline([], { color: "#023e8a", weight: 2, dashArray: "8 4", interactive: false }).addTo(view.map);
     this.vesselLeg = L.polyline([], { color: "#023e8a", weight: 1.5, dashArray: "2 5", interactive: false }).addTo(view.map);
     this.labels = L.layerGroup().addTo(view.map);
-    view.map.on("click", (event: L.LeafletMouseEvent) => route.add(view.toNed(event.latlng)));
+    view.onClick((at) => route.add(at));
     route.onChange(() => this.render());
     view.map.on("zoomend", () => this.render());
   }
