@@ -31,3 +31,14 @@ export const MANUAL_PERIOD_MS = 200;
 export const MANUAL_HOLD_WALL_S = 0.5;
 /** Choice: safe mode is entered by holding its button this long. */
 export const SAFE_MODE_HOLD_MS = 1200;
+/**
+ * The simulator's limits, as the backend validates them (backend/api/schemas.py WindPublic,
+ * TargetCreate; sim/config.py MIN_TIME_SCALE, MAX_TIME_SCALE): the console refuses a value outside
+ * them with its own sentence before sending anything.
+ */
+export const SIM_LIMITS = {
+  timeScale: [0.01, 1000],
+  windSpeed: [0, 40],
+  gustStd: [0, 20],
+  targetSpeed: [0, 30],
+} as const satisfies Record<string, readonly [number, number]>;

@@ -10,6 +10,7 @@ import "./style.css";
 
 import { type ApiClient, type VesselState, createApi, unwrap } from "./api/client";
 import { VesselCommands } from "./api/commands";
+import { SimControls } from "./api/sim";
 import { TokenStore, askForToken } from "./auth";
 import { type LatLon, type NedPose, degToRad, originOf, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
@@ -27,6 +28,7 @@ import { EventList } from "./panels/events";
 import { MissionPanel } from "./panels/mission";
 import { PlanPanel } from "./panels/plan";
 import { SafeModeControl } from "./panels/safeMode";
+import { SimulatorPanel } from "./panels/simulator";
 import { HealthIndicator } from "./panels/health";
 import { StatusBar } from "./panels/status";
 import { ThrusterPanel, WindPanel } from "./panels/thrusters";
@@ -108,6 +110,7 @@ async function main(): Promise<void> {
     return null;
   });
   const commands = new VesselCommands(api, vessel, harbour?.id ?? null);
+  const sim = new SimControls(api, vessel);
 
   // ---- map
   const view = new MapView($("#map"), harbour?.geojson.origin ?? (await vesselOrigin(api, vessel)));
@@ -158,7 +161,7 @@ async function main(): Promise<void> {
   }, run);
   const safeMode = new SafeModeControl($("header.topbar"), $("#manual-panel"), {
     enterSafeMode: () => commands.enterSafeMode("operator pressed safe mode"),
-    timeScale: () => commands.timeScale(),
+    timeScale: async () => (await sim.clock()).time_scale,
     sendManual: (command) => commands.manual(command),
     rearm: () => commands.rearm(),
   }, run);
@@ -210,6 +213,12 @@ async function main(): Promise<void> {
     acknowledge: role === "operator" ? (alarm) => commands.acknowledgeAlarm(alarm.id) : null,
     run,
   });
+  // ---- simulator: its panel only where one answers; the vessel is real where none does
+  const simPanel = new SimulatorPanel($("#sim-panel"), sim, view, berths, role === "operator", run);
+  run(async () => {
+    const clock = await sim.available();
+    if (clock) simPanel.open(clock);
+  });
   // Those not cleared come on the telemetry stream as well: the history must not stop the console.
   run(async () => (await commands.alarms()).forEach((alarm) => alarms.show(alarm)));
   // The bar above the map grows and shrinks with the alarms: the map must learn its new size.
@@ -222,7 +231,10 @@ async function main(): Promise<void> {
     plan: (plan) => plans.showActive(plan.points),
     lidar: (scan) => lidar.show(scan.points),
     obstacles: (message) => obstaclePoints.show(message.points),
-    traffic: (message) => truth.show(message.targets),
+    traffic: (message) => {
+      truth.show(message.targets);
+      simPanel.showTraffic(message.targets);
+    },
     tracks: (message) => traffic.show(message.tracks),
     situations: (message) => traffic.setSituations(message.targets),
     convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),

@@ -43,10 +43,6 @@ export class VesselCommands {
     await unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/manual", { params: { path: { vessel_id: this.vessel } }, body: command }));
   }
 
-  async timeScale(): Promise<number | "max"> {
-    return (await unwrap(this.api.GET("/api/v1/sim"))).time_scale;
-  }
-
   /** The vessel's newest alarms, in every state. */
   alarms(): Promise<Alarm[]> {
     return unwrap(this.api.GET("/api/v1/alarms", { params: { query: { vessel: this.vessel } } }));
