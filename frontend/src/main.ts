@@ -33,6 +33,7 @@ import { HealthIndicator } from "./panels/health";
 import { StatusBar } from "./panels/status";
 import { ThrusterPanel, WindPanel } from "./panels/thrusters";
 import { VelocityPlot } from "./panels/velocityPlot";
+import { chooseVessel, showVesselChoice } from "./panels/vesselSelector";
 import { Route } from "./route";
 import { TelemetrySocket } from "./telemetry";
 import { Notice, attempt } from "./ui/notice";
@@ -98,8 +99,10 @@ async function main(): Promise<void> {
   };
   const api = createApi(() => tokens.get(), () => void signInAgain("The backend refused the token; enter a valid one."));
 
-  const [vessel] = await signIn(tokens, api, dialog);
+  const known = await signIn(tokens, api, dialog);
   signedIn = true;
+  const vessel = chooseVessel(known, location.href);
+  showVesselChoice($("#vessel-choice"), known, vessel);
   // Without its map the console still comes up, on an empty chart around the vessel: safe mode
   // and manual control must never hang on a drawing.
   const harbour = await unwrap(api.GET("/api/v1/health")).then((health) => {
