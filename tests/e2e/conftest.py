@@ -135,5 +135,30 @@ def console(page: Page, backend: Backend) -> Page:
     return open_console(page, backend)
 
 
+def screen_point(page: Page, north: float, east: float) -> tuple[float, float]:
+    """Where a NED point of the map is drawn, in page pixels."""
+    x, y = page.evaluate(
+        """([north, east]) => {
+        const c = window.ferryConsole, ll = c.frame.toLatLon({north, east});
+        const p = c.map.latLngToContainerPoint([ll.lat, ll.lon]);
+        const box = c.map.getContainer().getBoundingClientRect();
+        return [box.left + p.x, box.top + p.y];
+    }""",
+        [north, east],
+    )
+    return x, y
+
+
+def look_at(page: Page, north: float, east: float, zoom: float = 19) -> None:
+    """Centre the map on a NED point, still (following the vessel would move it under the mouse)."""
+    page.evaluate(
+        """([north, east, zoom]) => {
+        const c = window.ferryConsole, ll = c.frame.toLatLon({north, east});
+        c.map.setView([ll.lat, ll.lon], zoom, {animate: false});
+    }""",
+        [north, east, zoom],
+    )
+
+
 def screenshot(page: Page, name: str) -> None:
     page.screenshot(path=ARTIFACTS / f"{name}.png")

@@ -9,38 +9,13 @@ from playwright.sync_api import Page, expect
 from shapely.geometry import LineString, Point, shape
 from shapely.ops import unary_union
 
-from tests.e2e.conftest import OPERATOR, VESSEL, Backend, screenshot
+from tests.e2e.conftest import OPERATOR, VESSEL, Backend, look_at, screen_point, screenshot
 from tests.utils.waiting import wait_for
 
 
 def ownship_at(page: Page) -> tuple[float, float]:
     box = page.locator(".ownship").bounding_box()
     return box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-
-
-def screen_point(page: Page, north: float, east: float) -> tuple[float, float]:
-    """Where a NED point of the map is drawn, in page pixels."""
-    x, y = page.evaluate(
-        """([north, east]) => {
-        const c = window.ferryConsole, ll = c.frame.toLatLon({north, east});
-        const p = c.map.latLngToContainerPoint([ll.lat, ll.lon]);
-        const box = c.map.getContainer().getBoundingClientRect();
-        return [box.left + p.x, box.top + p.y];
-    }""",
-        [north, east],
-    )
-    return x, y
-
-
-def look_at(page: Page, north: float, east: float, zoom: float = 19) -> None:
-    """Centre the map on a NED point, still (following the vessel would move it under the mouse)."""
-    page.evaluate(
-        """([north, east, zoom]) => {
-        const c = window.ferryConsole, ll = c.frame.toLatLon({north, east});
-        c.map.setView([ll.lat, ll.lon], zoom, {animate: false});
-    }""",
-        [north, east, zoom],
-    )
 
 
 def ahead(pose: dict, distances: list[float]) -> list[tuple[float, float]]:
