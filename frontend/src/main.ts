@@ -164,7 +164,8 @@ async function main(): Promise<void> {
   }, run);
   const safeMode = new SafeModeControl($("header.topbar"), $("#manual-panel"), {
     enterSafeMode: () => commands.enterSafeMode("operator pressed safe mode"),
-    timeScale: async () => (await sim.clock()).time_scale,
+    // A real vessel (no simulator) lives in real time.
+    timeScale: async () => (await sim.available())?.time_scale ?? 1,
     sendManual: (command) => commands.manual(command),
     rearm: () => commands.rearm(),
   }, run);

@@ -17,14 +17,10 @@ const NO_SIMULATOR = 503;
 export class SimControls {
   constructor(private readonly api: ApiClient, readonly vessel: string) {}
 
-  clock(): Promise<Clock> {
-    return unwrap(this.api.GET("/api/v1/sim"));
-  }
-
   /** The clock, or null when no simulator answers: the vessel is real (or its simulator is down). */
   async available(): Promise<Clock | null> {
     try {
-      return await this.clock();
+      return await unwrap(this.api.GET("/api/v1/sim"));
     } catch (error) {
       if (error instanceof ApiError && error.status === NO_SIMULATOR) return null;
       throw error;
