@@ -217,16 +217,17 @@ async function main(): Promise<void> {
     acknowledge: role === "operator" ? (alarm) => commands.acknowledgeAlarm(alarm.id) : null,
     run,
   });
+  // Those not cleared come on the telemetry stream as well: the history must not stop the console.
+  run(async () => (await commands.alarms()).forEach((alarm) => alarms.show(alarm)));
+  // The bar above the map grows and shrinks with the alarms: the map must learn its new size.
+  new ResizeObserver(() => view.map.invalidateSize()).observe($("#map"));
+
   // ---- simulator: its panel only where one answers; the vessel is real where none does
   const simPanel = new SimulatorPanel($("#sim-panel"), sim, view, berths, role === "operator", run);
   run(async () => {
     const clock = await sim.available();
     if (clock) simPanel.open(clock);
   });
-  // Those not cleared come on the telemetry stream as well: the history must not stop the console.
-  run(async () => (await commands.alarms()).forEach((alarm) => alarms.show(alarm)));
-  // The bar above the map grows and shrinks with the alarms: the map must learn its new size.
-  new ResizeObserver(() => view.map.invalidateSize()).observe($("#map"));
 
   new TelemetrySocket(() => telemetryUrl(vessel, tokens.get() ?? ""), {
     state: onState,

@@ -30,6 +30,8 @@ def crossing_middle(backend: Backend) -> tuple[float, float]:
 def test_wind_time_scale_and_a_target_set_in_the_panel_reach_the_simulator(console: Page, backend: Backend):
     panel = console.locator("#sim-panel")
     expect(panel).to_be_visible()
+    expect(panel.get_by_label("Wind speed")).to_be_hidden()  # closed until opened
+    panel.locator("summary").click()
     # One vessel known: the header names it, with no selector.
     expect(console.locator("#vessel-choice")).to_have_text(VESSEL)
     assert console.locator("#vessel-choice select").count() == 0
@@ -59,6 +61,8 @@ def test_wind_time_scale_and_a_target_set_in_the_panel_reach_the_simulator(conso
         expect(panel.locator(".sim-error")).to_have_text(
             'Target speed (m/s) must be a number from 0 to 30; "45" is not.'
         )
+        assert backend.api.get("/sim/traffic").json() == []
+        screenshot(console, "sim-panel-refusal")
 
         north, east = crossing_middle(backend)
         look_at(console, north, east, zoom=18)
@@ -108,12 +112,13 @@ def test_an_observer_sees_the_simulator_read_only(backend: Backend, browser: Bro
     try:
         observer = open_console(context.new_page(), backend, OBSERVER)
         panel = observer.locator("#sim-panel")
-        expect(panel).to_be_visible()
+        panel.locator("summary").click()
         expect(panel.locator(".sim-readonly")).to_be_visible()
         for control in ("Wind speed", "Time scale", "Target speed"):
             expect(panel.get_by_label(control)).to_be_disabled()
         expect(panel.locator("button[data-action=wind]")).to_be_disabled()
         expect(panel.locator("button[data-action=reset]")).to_be_disabled()
+        screenshot(observer, "sim-panel-observer")
     finally:
         context.close()
 

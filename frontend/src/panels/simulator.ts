@@ -1,7 +1,8 @@
 /**
  * The simulator panel (issue 22): time scale, wind with gusts, traffic placed by a click on the map
  * and listed with a delete button each, and the reset of the vessel to a berth. It is shown only
- * where a simulator answers (main.ts asks GET /sim): a real vessel has no such controls. An
+ * where a simulator answers (main.ts asks GET /sim): a real vessel has no such controls. It opens
+ * and closes by its heading (a <details>), closed at first so the events keep their room. An
  * observer sees the settings but its controls are disabled, as the backend would refuse them.
  * Every field is checked here first (simInputs.ts); a wrong one is named on the panel, nothing sent.
  */
