@@ -10,6 +10,7 @@ import "./style.css";
 
 import { type ApiClient, type VesselState, createApi, unwrap } from "./api/client";
 import { VesselCommands } from "./api/commands";
+import { SimControls } from "./api/sim";
 import { TokenStore, askForToken } from "./auth";
 import { type LatLon, type NedPose, degToRad, originOf, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
@@ -27,10 +28,12 @@ import { EventList } from "./panels/events";
 import { MissionPanel } from "./panels/mission";
 import { PlanPanel } from "./panels/plan";
 import { SafeModeControl } from "./panels/safeMode";
+import { SimulatorPanel } from "./panels/simulator";
 import { HealthIndicator } from "./panels/health";
 import { StatusBar } from "./panels/status";
 import { ThrusterPanel, WindPanel } from "./panels/thrusters";
 import { VelocityPlot } from "./panels/velocityPlot";
+import { chooseVessel, showVesselChoice } from "./panels/vesselSelector";
 import { Route } from "./route";
 import { TelemetrySocket } from "./telemetry";
 import { Notice, attempt } from "./ui/notice";
@@ -96,8 +99,10 @@ async function main(): Promise<void> {
   };
   const api = createApi(() => tokens.get(), () => void signInAgain("The backend refused the token; enter a valid one."));
 
-  const [vessel] = await signIn(tokens, api, dialog);
+  const known = await signIn(tokens, api, dialog);
   signedIn = true;
+  const vessel = chooseVessel(known, location.href);
+  showVesselChoice($("#vessel-choice"), known, vessel);
   // Without its map the console still comes up, on an empty chart around the vessel: safe mode
   // and manual control must never hang on a drawing.
   const harbour = await unwrap(api.GET("/api/v1/health")).then((health) => {
@@ -108,6 +113,7 @@ async function main(): Promise<void> {
     return null;
   });
   const commands = new VesselCommands(api, vessel, harbour?.id ?? null);
+  const sim = new SimControls(api, vessel);
 
   // ---- map
   const view = new MapView($("#map"), harbour?.geojson.origin ?? (await vesselOrigin(api, vessel)));
@@ -158,7 +164,8 @@ async function main(): Promise<void> {
   }, run);
   const safeMode = new SafeModeControl($("header.topbar"), $("#manual-panel"), {
     enterSafeMode: () => commands.enterSafeMode("operator pressed safe mode"),
-    timeScale: () => commands.timeScale(),
+    // A real vessel (no simulator) lives in real time.
+    timeScale: async () => (await sim.available())?.time_scale ?? 1,
     sendManual: (command) => commands.manual(command),
     rearm: () => commands.rearm(),
   }, run);
@@ -215,6 +222,13 @@ async function main(): Promise<void> {
   // The bar above the map grows and shrinks with the alarms: the map must learn its new size.
   new ResizeObserver(() => view.map.invalidateSize()).observe($("#map"));
 
+  // ---- simulator: its panel only where one answers; the vessel is real where none does
+  const simPanel = new SimulatorPanel($("#sim-panel"), sim, view, berths, role === "operator", run);
+  run(async () => {
+    const clock = await sim.available();
+    if (clock) simPanel.open(clock);
+  });
+
   new TelemetrySocket(() => telemetryUrl(vessel, tokens.get() ?? ""), {
     state: onState,
     event: (event) => events.add(event),
@@ -222,7 +236,10 @@ async function main(): Promise<void> {
     plan: (plan) => plans.showActive(plan.points),
     lidar: (scan) => lidar.show(scan.points),
     obstacles: (message) => obstaclePoints.show(message.points),
-    traffic: (message) => truth.show(message.targets),
+    traffic: (message) => {
+      truth.show(message.targets);
+      simPanel.showTraffic(message.targets);
+    },
     tracks: (message) => traffic.show(message.tracks),
     situations: (message) => traffic.setSituations(message.targets),
     convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),
