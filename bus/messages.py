@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 
 class Message(BaseModel):
@@ -158,6 +158,33 @@ class Event(Message):
     seq: int | None = Field(default=None, ge=0, description="counts from 0 at boot")
 
 
+AlarmSeverity = Literal["alarm", "warning", "caution"]
+"""IMO bridge alert management's priorities (MSC.302(87)), highest first: an alarm needs immediate
+attention and action, a warning is not yet immediately hazardous, a caution is for awareness."""
+
+
+class AlarmReport(Message):
+    """A vessel-side component's alarm condition (bus.alarms.AlarmLog) on `ferry/{vessel}/alarms`:
+    `active` raises it, with its severity and a one-sentence text; not active says the condition has
+    gone (rectified). `key` names the condition within its source, so raising it again while it is
+    active makes no second alarm. Numbered by boot and seq, as vessel-side events are (bus.events)."""
+
+    t: Time
+    source: str = Field(min_length=1, max_length=64)
+    key: str = Field(min_length=1, max_length=128, pattern=r"^[A-Za-z0-9_./-]+$")
+    active: bool
+    severity: AlarmSeverity | None = Field(default=None, description="required when active")
+    text: str = Field(default="", max_length=500, description="one sentence; required when active")
+    boot: str = Field(max_length=32, description="random per process start of the source")
+    seq: int = Field(ge=0, description="counts from 0 at boot")
+
+    @model_validator(mode="after")
+    def _raised_with_what(self) -> AlarmReport:
+        if self.active and (self.severity is None or not self.text):
+            raise ValueError("an active alarm report needs a severity and a text")
+        return self
+
+
 VesselModeName = Literal["auto", "idle", "safe"]
 
 
@@ -216,6 +243,32 @@ class LidarScan(Message):
     east: float = Field(description="sensor position, m, NED")
     psi: float = Field(description="sensor heading, rad")
     points: tuple[tuple[float, float], ...] = Field(description="returns [north, east], m, in ray order")
+
+
+NedPoint = tuple[float, float]
+"""[north, east], m."""
+
+
+class Obstacle(Message):
+    """A static obstacle the map lacks (a moored boat, a pontoon): a simple polygon, NED m."""
+
+    id: str = Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$")
+    polygon: tuple[NedPoint, ...] = Field(min_length=3, max_length=100, description="corners [north, east], m")
+
+
+class Obstacles(Message):
+    """The world's unmapped obstacles (`ferry/world/obstacles`): ground truth, for scoring only."""
+
+    t: Time
+    obstacles: tuple[Obstacle, ...]
+
+
+class PerceivedPoints(Message):
+    """The lidar points the vessel's perception keeps as obstacles the map lacks (persistent, off
+    the own hull and the map's coast): what its docking planner is handed (`ferry/{vessel}/lidar/obstacles`)."""
+
+    t: Time
+    points: tuple[NedPoint, ...] = Field(description="[north, east], m")
 
 
 Mmsi = Annotated[int, Field(ge=200_000_000, le=799_999_999, description="a ship's MMSI: 9 digits, MID first")]
@@ -336,6 +389,17 @@ class RemoveTarget(Message):
     id: str
 
 
+class AddObstacle(Message):
+    op: Literal["add_obstacle"] = "add_obstacle"
+    id: str | None = Field(default=None, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$")
+    polygon: tuple[NedPoint, ...] = Field(min_length=3, max_length=100)
+
+
+class RemoveObstacle(Message):
+    op: Literal["remove_obstacle"] = "remove_obstacle"
+    id: str
+
+
 class GetClock(Message):
     op: Literal["clock"] = "clock"
 
@@ -398,6 +462,8 @@ class SimRequest(Message):
         | ResetVessel
         | AddTarget
         | RemoveTarget
+        | AddObstacle
+        | RemoveObstacle
         | GetClock
         | SetSensors
         | AddFault
@@ -416,3 +482,4 @@ class SimReply(Message):
     sensors: SensorLevels | None = None
     faults: tuple[FaultInfo, ...] = ()
     fault_id: str | None = Field(default=None, description="the fault an add_fault made")
+    obstacles: Obstacles | None = None

@@ -9,13 +9,15 @@
         .on_transition: [callback(mission)], .on_event: [callback(mission, MissionEvent)]   persistence hooks
         .close()
 
-Bus: subscribes to nav, actuator state, wind, the vessel's AIS receiver and the clock; at each 10 Hz tick t it steps the
+Bus: subscribes to nav, actuator state, lidar, wind, the vessel's AIS receiver, the world's unmapped
+obstacles (for the metrics only) and the clock; at each 10 Hz tick t it steps the
 vessel's running mission for instant t + 0.1 and publishes that Reference sample, which the DP node
 (control.node) tracks at its next tick, so the two never race. It publishes the vessel mode
 (`ferry/{vessel}/mode`: auto while a mission drives, idle after, safe in safe mode, when the node stops
 DP and takes manual commands only), mission state (`ferry/{vessel}/mission`), events, and each
 target's COLREGs situation while a transit's collision avoidance classifies traffic
-(`ferry/{vessel}/situations`).
+(`ferry/{vessel}/situations`). Each lidar scan passes the vessel's perception (missions.perception),
+whose points are the docking planner's obstacle points and go out on `ferry/{vessel}/lidar/obstacles`.
 
 Traffic is what the vessel's AIS says (`ferry/{vessel}/sensors/ais`, or `.receive_ais` for a receiver
 on the API), decoded (navigation.ais) and tracked (navigation.tracking, one tracker per vessel, run on
@@ -25,7 +27,8 @@ received at an instant are folded in at the next tick, so at 'max' a run does no
 of the bus's threads delivered first.
 
 Lockstep (time scale 'max'): while a mission runs the runner is a participant; before a tick it waits
-for every planner job due by then (missions.planning), re-acking its last instant as a keep-alive.
+for every planner job due by then (missions.planning), re-acking its last instant as a keep-alive,
+and for the navigation and the lidar scan of its instant.
 """
 
 from __future__ import annotations
@@ -38,6 +41,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from shapely.geometry import MultiPolygon, Polygon
 
 from bus import keys
 from bus.heartbeat import Heartbeats
@@ -46,9 +50,12 @@ from bus.messages import (
     AisSentences,
     Clock,
     Event,
+    LidarScan,
     ManualCommand,
     MissionState,
     Nav,
+    Obstacles,
+    PerceivedPoints,
     Situations,
     TargetSituation,
     Tracks,
@@ -66,6 +73,7 @@ from missions import config
 from missions.legs import crossing_legs, hull_in_water, to_berth_poses, waypoint_legs
 from missions.metrics import Metrics
 from missions.mission import Mission, MissionEvent
+from missions.perception import Perception
 from missions.phases import Context, Refusal
 from missions.planning import Planners, PlanWorker
 from navigation.ais import Decoded, decode
@@ -86,6 +94,7 @@ class UnknownVessel(LookupError):
 
 @dataclass
 class _Vessel:
+    perception: Perception
     nav: Nav | None = None
     actuators: ActuatorState | None = None
     mission: Mission | None = None
@@ -93,10 +102,20 @@ class _Vessel:
     mode: VesselModeName = "idle"
     mode_sent_t: float = -math.inf
     heard_t: float = -math.inf  # the latest navigation message's time, valid or not
+    scan_t: float = -math.inf  # the latest lidar scan's, once perceived
+    perceived_sent_t: float = -math.inf
     situations: tuple = ()  # the colav situations last published
     tracker: Tracker = field(default_factory=Tracker)
     heard_ais: list[tuple[float, Decoded]] = field(default_factory=list)  # received, not yet folded in
     tracks: Tracks | None = None  # the tracks last published
+
+
+def _heard(v: _Vessel, t: float) -> bool:
+    """In lockstep the observer publishes the navigation of instant t from the sensors the simulator
+    publishes before the clock, and the simulator the lidar just after it, on other subscribers'
+    threads here: both of instant t are in (a lidar silent since before the last instant is not
+    waited for)."""
+    return v.heard_t >= t - EPS_S and (v.scan_t >= t - EPS_S or v.scan_t < t - LOOP_PERIOD_S - EPS_S)
 
 
 class MissionRunner:
@@ -105,22 +124,25 @@ class MissionRunner:
         self.worker = PlanWorker()
         self.on_transition: list[Callable[[Mission], None]] = []
         self.on_event: list[Callable[[Mission, MissionEvent], None]] = []
-        self._vessels = {keys.check_vessel_id(v): _Vessel() for v in vessels}
+        self._vessels = {keys.check_vessel_id(v): _Vessel(Perception(harbour.land)) for v in vessels}
         self._missions: dict[str, Mission] = {}
         self._metrics: dict[str, Metrics] = {}
         self._lock = threading.RLock()
         self._now = 0.0
         self._wind_ne = np.zeros(2)
+        self._obstacles = MultiPolygon()  # the world's unmapped ones: ground truth, for the metrics only
         self._ais_lock = threading.Lock()
         self.lockstep = Participant(bus, config.PARTICIPANT, LOOP_PERIOD_S, NAV_WAIT_S)
         self._closed = False
         self._heartbeats = [Heartbeats(bus, v, "runner", lambda: {"t": self._now}) for v in self._vessels]
         for vessel in self._vessels:
-            bus.subscribe(keys.nav(vessel), Nav, self._on_nav)
-            bus.subscribe(keys.actuators_state(vessel), ActuatorState, self._on_actuators)
+            bus.subscribe_latest(keys.nav(vessel), Nav, self._on_nav)
+            bus.subscribe_latest(keys.actuators_state(vessel), ActuatorState, self._on_actuators)
+            bus.subscribe_latest(keys.lidar(vessel), LidarScan, self._on_lidar)
             bus.subscribe(keys.ais(vessel), AisSentences, self._on_ais)
         bus.subscribe(keys.WIND, Wind, self._on_wind)
-        bus.subscribe(keys.CLOCK, Clock, self._on_clock)
+        bus.subscribe(keys.OBSTACLES, Obstacles, self._on_obstacles)
+        bus.subscribe_latest(keys.CLOCK, Clock, self._on_clock)
 
     # ---- missions
 
@@ -217,7 +239,7 @@ class MissionRunner:
     def abort(self, mission_id: str) -> Refusal | None:
         with self._lock:
             mission = self._missions[mission_id]
-            refusal = mission.abort(self._now, "Aborted by the operator.")
+            refusal = mission.abort(self._now, "Aborted by the operator.", by_operator=True)
             if refusal is None and not self._vessels[mission.vessel].safe:
                 self._publish_mode(mission.vessel, "idle", "Mission aborted by the operator.")
             return refusal
@@ -296,6 +318,24 @@ class MissionRunner:
     def _on_actuators(self, key: str, state: ActuatorState) -> None:
         self._vessels[keys.vessel_of(key)].actuators = state
 
+    def _on_lidar(self, key: str, scan: LidarScan) -> None:
+        """Perceive each scan heard (persistence counts scans: in lockstep every one comes; faster than
+        real time the simulator scans less often and a loaded machine skips some), and say what is
+        perceived every PERCEIVED_PERIOD_S, for the console and the 3D view."""
+        vessel = keys.vessel_of(key)
+        v = self._vessels[vessel]
+        points = v.perception.update(scan)
+        if scan.t - v.perceived_sent_t >= config.PERCEIVED_PERIOD_S - EPS_S:
+            v.perceived_sent_t = scan.t
+            self.bus.publish(
+                keys.obstacles(vessel), PerceivedPoints(t=scan.t, points=tuple(map(tuple, np.round(points, 3))))
+            )
+        with self.lockstep.arriving():
+            v.scan_t = scan.t
+
+    def _on_obstacles(self, _key: str, obstacles: Obstacles) -> None:
+        self._obstacles = MultiPolygon([Polygon(o.polygon) for o in obstacles.obstacles])
+
     def _on_wind(self, _key: str, wind: Wind) -> None:
         # The mean wind, as air velocity (towards), for the transit planner's energy model.
         self._wind_ne = -wind.speed * np.array([math.cos(wind.from_angle), math.sin(wind.from_angle)])
@@ -373,8 +413,8 @@ class MissionRunner:
             return
         lockstep = clock.time_scale == "max"
         if lockstep and self.lockstep.acked_t is not None:
-            # Every tick sees the navigation of its own instant, and the plans due by the next.
-            self.lockstep.wait_for(lambda: all(v.heard_t >= clock.t - EPS_S for v in self._vessels.values()))
+            # Every tick sees the navigation and the lidar scan of its own instant, and the plans due by the next.
+            self.lockstep.wait_for(lambda: all(_heard(v, clock.t) for v in self._vessels.values()))
             self.worker.wait_due(clock.t + LOOP_PERIOD_S, keepalive=self.lockstep.keepalive)
         with self._lock:
             self._now = clock.t
@@ -400,8 +440,9 @@ class MissionRunner:
             return
         metrics = self._metrics[mission.id]
         if v.nav is not None:
-            metrics.update(v.nav, v.actuators)
+            metrics.update(v.nav, v.actuators, self._obstacles)
         mission.ctx.lockstep, mission.ctx.wind_ne, mission.ctx.traffic = lockstep, self._wind_ne, traffic
+        mission.ctx.obstacle_points = v.perception.points
         try:
             setpoint = mission.tick(now, v.nav)
         except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold

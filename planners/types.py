@@ -1,7 +1,6 @@
 """The planners' shared result types (OMPL's triad: problem, planner, result; STYLE.md).
 
-    PlanStatus                       how a planning query ended; .after_ipopt(return_status) for a failed solve
-    IPOPT_LIMITS                     Ipopt's return statuses for a solve stopped by one of its limits
+    PlanStatus                       how a planning query ended (planners.nlp.plan_status for a solve's)
     Trajectory(t, eta, nu, nu_dot, tau)   a planned motion; .sample(t) -> vessel.setpoint.Setpoint
     PlanResult(status, trajectory, cost, energy_wh, solve_times, message)   bool(result): a usable plan
 
@@ -19,7 +18,6 @@ import numpy as np
 from vessel.setpoint import Setpoint
 
 JOULES_PER_WH = 3600.0
-IPOPT_LIMITS = frozenset({"Maximum_CpuTime_Exceeded", "Maximum_Iterations_Exceeded", "Maximum_WallTime_Exceeded"})
 
 
 class PlanStatus(enum.Enum):
@@ -34,16 +32,6 @@ class PlanStatus(enum.Enum):
     @property
     def usable(self) -> bool:
         return self in (PlanStatus.EXACT, PlanStatus.APPROXIMATE)
-
-    @classmethod
-    def after_ipopt(cls, return_status: str) -> PlanStatus:
-        """A failed solve's status: TIMEOUT if Ipopt stopped at one of its limits, else INFEASIBLE."""
-        return cls.TIMEOUT if return_status in IPOPT_LIMITS else cls.INFEASIBLE
-
-
-TrajectoryPoint = Setpoint
-"""The planned state at one instant is the reference DP tracks (vessel.setpoint); this name stays for
-planners/docking/mpc.py, under rework (issue 17 item 2), and goes when it imports Setpoint."""
 
 
 @dataclass(frozen=True)
@@ -90,7 +78,7 @@ class PlanResult:
     trajectory: Trajectory | None
     cost: float = float("nan")
     energy_wh: float = float("nan")
-    solve_times: dict[str, float] = field(default_factory=dict)  # stage -> wall seconds
+    solve_times: dict[str, float] = field(default_factory=dict)  # "<stage>_s" -> wall seconds ("_cpu_s": CPU)
     message: str = ""  # one sentence on what went wrong, empty when all is well
 
     def __bool__(self) -> bool:

@@ -15,7 +15,9 @@ again when commands come back. While it runs on a bus it sends each vessel's hea
 
 from __future__ import annotations
 
+import itertools
 import logging
+import math
 import queue
 import threading
 import time
@@ -32,6 +34,7 @@ from bus.messages import (
     ActuatorCmd,
     ActuatorState,
     AddFault,
+    AddObstacle,
     AddTarget,
     AisSentences,
     Clock,
@@ -40,7 +43,10 @@ from bus.messages import (
     GetClock,
     LidarScan,
     Nav,
+    Obstacle,
+    Obstacles,
     RemoveFault,
+    RemoveObstacle,
     RemoveTarget,
     ResetVessel,
     SensorLevels,
@@ -56,8 +62,9 @@ from bus.messages import (
     Wind,
 )
 from bus.session import Bus
-from bus.ticks import EPS_S
+from bus.ticks import EPS_S, sim_seconds_at_least
 from maps.geodesy import Origin
+from sim import unmapped
 from sim.ais import AisConfig, AisTransmitters
 from sim.clock import Lockstep, Pacer
 from sim.config import (
@@ -65,6 +72,7 @@ from sim.config import (
     COMMAND_TIMEOUT_S,
     COMMAND_TIMEOUT_TICKS,
     COMMAND_WAIT_S,
+    LIDAR_MAX_WALL_RATE_HZ,
     MAX_TIME_SCALE,
     WIND_PERIOD_S,
     SensorSettings,
@@ -76,6 +84,7 @@ from sim.plant import Plant, SimState, ThrusterCmd
 from sim.sensors import gnss, imu, truth
 from sim.traffic import Target, advance, segments
 from sim.wind import WindField, WindSettings
+from vessel.footprint import footprint_ned
 
 log = logging.getLogger(__name__)
 
@@ -89,12 +98,10 @@ NO_COMMAND = ThrusterCmd()
 def command_limits(time_scale: TimeScale, tick_s: float) -> tuple[float, float | None]:
     """How old a command may get, in sim and in wall seconds (None: not counted), at a time scale
     whose clock ticks every tick_s of sim time (sim/config.py, COMMAND_TIMEOUT_S and below)."""
+    sim_limit_s = sim_seconds_at_least(COMMAND_TIMEOUT_S, COMMAND_LATENCY_S, time_scale)
     if time_scale == "max":
-        return COMMAND_TIMEOUT_S, None
-    return (
-        max(COMMAND_TIMEOUT_S, COMMAND_LATENCY_S * time_scale),
-        max(COMMAND_TIMEOUT_S, COMMAND_TIMEOUT_TICKS * tick_s / time_scale),
-    )
+        return sim_limit_s, None
+    return sim_limit_s, max(COMMAND_TIMEOUT_S, COMMAND_TIMEOUT_TICKS * tick_s / time_scale)
 
 
 @dataclass(frozen=True)
@@ -140,7 +147,8 @@ class Simulator:
         obstacles: np.ndarray = np.empty((0, 2, 2)),  # noqa: B008 (size 0: nothing in it to change)
         origin: Origin | None = None,
     ):
-        """`obstacles`: segments (N, 2, 2) [north, east] a lidar sees, the map's coast (HarbourMap.land_edges).
+        """`obstacles`: segments (N, 2, 2) [north, east] a lidar sees, the map's coast (HarbourMap.land_edges);
+        obstacles the map lacks come and go by request (AddObstacle, RemoveObstacle: `unmapped`).
         `origin`: the map's NED origin (HarbourMap.origin), which AIS positions are sent about; without
         one no AIS is sent."""
         for vessel in vessels:
@@ -160,6 +168,10 @@ class Simulator:
         sees one consistent set."""
         self.faults = Faults()
         self.obstacles = obstacles
+        self.unmapped: dict[str, Obstacle] = {}
+        self._unmapped_edges = unmapped.edges([])
+        self._obstacles_heard = False  # so the world hears once that the last obstacle has gone
+        self._obstacle_ids = itertools.count(1)  # names the ones added without an id
         self.lidar = Lidar(config.lidar) if config.lidar is not None else None
         self.wind = WindField(wind, wind_rng)
         self.wind_ne = np.zeros(2)
@@ -174,6 +186,7 @@ class Simulator:
         self._steps = 0
         self._output_every = max(1, round(config.output_period_s / config.step_s))
         self._wind_every = max(1, round(WIND_PERIOD_S / config.step_s))
+        self._scanned_t = -math.inf  # sim time of the last lidar scan
         self._requests: queue.SimpleQueue[tuple[SimRequest, Future]] = queue.SimpleQueue()
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
@@ -376,9 +389,31 @@ class Simulator:
         elif isinstance(request, RemoveFault):
             if not self.faults.remove(request.id):
                 return self._reply(f"No fault '{request.id}'; GET /api/v1/sim/faults lists them.")
+        elif isinstance(request, AddObstacle):
+            return self._add_obstacle(request)
+        elif isinstance(request, RemoveObstacle):
+            if self.unmapped.pop(request.id, None) is None:
+                return self._reply(f"No obstacle '{request.id}'; GET /api/v1/sim/obstacles lists them.")
+            self._obstacles_changed()
         else:
             assert isinstance(request, GetClock)
         return self._reply()
+
+    def _add_obstacle(self, request: AddObstacle) -> SimReply:
+        if request.id in self.unmapped:
+            return self._reply(f"An obstacle named '{request.id}' is already in the world; choose another id.")
+        hulls = {vid: footprint_ned(*v.state.eta) for vid, v in self.vessels.items()}
+        problem = unmapped.shape_problem(request.polygon) or unmapped.hull_problem(request.polygon, hulls)
+        if problem is not None:
+            return self._reply(problem)
+        oid = request.id or next(n for k in self._obstacle_ids if (n := f"obstacle-{k}") not in self.unmapped)
+        self.unmapped[oid] = Obstacle(id=oid, polygon=request.polygon)
+        self._obstacles_changed()
+        return self._reply()
+
+    def _obstacles_changed(self) -> None:
+        self._unmapped_edges = unmapped.edges(o.polygon for o in self.unmapped.values())
+        self._publish_obstacles()
 
     def _set_sensors(self, request: SetSensors) -> None:
         levels = request.model_dump(exclude={"op"}, exclude_none=True)
@@ -399,6 +434,7 @@ class Simulator:
             sensors=self.sensor_levels(),
             faults=self.faults.infos(self.t),
             fault_id=fault_id,
+            obstacles=self.obstacles_message(),
         )
 
     # ---- outputs
@@ -429,12 +465,18 @@ class Simulator:
         )
 
     def scan(self, vessel: str) -> LidarScan:
-        """What the vessel's lidar sees now: the coast, and the hulls of the targets."""
+        """What the vessel's lidar sees now: the coast, the unmapped obstacles and the hulls of the targets."""
         eta = self.vessels[vessel].state.eta
-        seen = np.concatenate([self.obstacles, segments(list(self.traffic.values()))])
+        seen = np.concatenate([self.obstacles, self._unmapped_edges, segments(list(self.traffic.values()))])
         assert self.lidar is not None  # scanned only when configured
         points = np.round(self.lidar.scan(eta, seen, self._lidar_rng).points_ned, 3)
         return LidarScan(t=self.t, north=eta[0], east=eta[1], psi=eta[2], points=tuple(map(tuple, points)))
+
+    def _scan_due(self) -> bool:
+        """A scan every output period, and faster than real time at most LIDAR_MAX_WALL_RATE_HZ per
+        wall second (sim/config.py); at once after a clock that went back (a new world)."""
+        period = sim_seconds_at_least(self.config.output_period_s, 1.0 / LIDAR_MAX_WALL_RATE_HZ, self.pacer.time_scale)
+        return self.t < self._scanned_t or self.t - self._scanned_t >= period - EPS_S
 
     def _publish_scans(self) -> None:
         assert self.bus is not None
@@ -458,6 +500,16 @@ class Simulator:
                 for t in self.traffic.values()
             ),
         )
+
+    def obstacles_message(self) -> Obstacles:
+        return Obstacles(t=self.t, obstacles=tuple(self.unmapped.values()))
+
+    def _publish_obstacles(self) -> None:
+        """Ground truth for mission metrics (never for planning): at a change, and with the wind while
+        there are any, for listeners that join later; once more when the last has gone."""
+        if self.bus is not None and (self.unmapped or self._obstacles_heard):
+            self.bus.publish(keys.OBSTACLES, self.obstacles_message())
+            self._obstacles_heard = bool(self.unmapped)
 
     def _publish_gnss(self, vessel: str) -> None:
         """The GNSS compass's output now, as the vessel's faults leave it."""
@@ -501,8 +553,9 @@ class Simulator:
         # The clock before the scans: the DP node ticks on it, and ray casting a scan takes ~10 ms
         # of this thread's time; nothing that acts on a tick reads the lidar.
         self.bus.publish(keys.CLOCK, self.clock())
-        if self.lidar is not None:
+        if self.lidar is not None and self._scan_due():
             self._publish_scans()
+            self._scanned_t = self.t
         if self.traffic or self._traffic_heard:
             self.bus.publish(keys.TRAFFIC, self.traffic_message())
             self._traffic_heard = bool(self.traffic)
@@ -512,3 +565,4 @@ class Simulator:
                 self.bus.publish(keys.ais(vessel), AisSentences(t=self.t, sentences=sentences))
         if self._steps % self._wind_every == 0:
             self.bus.publish(keys.WIND, self.wind_message())
+            self._publish_obstacles()

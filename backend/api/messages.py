@@ -10,6 +10,7 @@ from typing import Annotated, Literal
 from pydantic import AwareDatetime, Field, TypeAdapter
 
 from backend.api.schemas import (
+    AlarmPublic,
     ConvexSetPublic,
     MissionPublic,
     Schema,
@@ -50,6 +51,15 @@ class LidarMessage(Schema):
     type: Literal["lidar"]
     t: SentT
     points: list[tuple[float, float]] = Field(description="[north, east] m: the scan's hits")
+
+
+class ObstaclesMessage(Schema):
+    """The lidar points the vessel's perception keeps as obstacles the map lacks, what its docking
+    planner is handed (missions.perception), twice a second (missions.config.PERCEIVED_PERIOD_S)."""
+
+    type: Literal["obstacles"]
+    t: SentT
+    points: list[tuple[float, float]] = Field(description="[north, east] m: persistent, off the own hull and the coast")
 
 
 class TrafficMessage(Schema):
@@ -95,6 +105,13 @@ class HealthMessage(VesselHealth):
     t: SentT
 
 
+class AlarmMessage(AlarmPublic):
+    """An alarm, at each change of its state (GET /alarms gives them all); those not cleared at once on connecting."""
+
+    type: Literal["alarm"]
+    t: SentT
+
+
 class ErrorMessage(Schema):
     """The refusal of a connection, just before the server closes it (4401, 4404)."""
 
@@ -108,12 +125,14 @@ TelemetryMessage = Annotated[
     | PlanMessage
     | MissionMessage
     | LidarMessage
+    | ObstaclesMessage
     | TrafficMessage
     | TracksMessage
     | ConvexSetMessage
     | EventMessage
     | SituationsMessage
     | HealthMessage
+    | AlarmMessage
     | ErrorMessage,
     Field(discriminator="type"),
 ]

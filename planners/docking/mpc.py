@@ -4,9 +4,10 @@
     DockingMPC(problem, replan_period_s=10, transcription=Transcription())
         .due(now) -> bool                         is a replan due (every replan_period_s)
         .replan(now, eta, nu, obstacle_points) -> PlanResult
-        .reference(now) -> TrajectoryPoint | None the plan to track, for the DP controller at 10 Hz
+        .reference(now) -> Setpoint | None the plan to track, for the DP controller at 10 Hz
         .convex_set, .trajectory                  the set and the plan in use
     usable(solution) -> bool                      converged, or feasible at the iteration limit
+    mapped(points, land) -> mask                  the obstacle points the map's coast explains
     aligned_rows(A, b, previous_A) -> (A, b)      a set's rows in the order of the previous set's faces
 
 Each replan builds the convex set about the vessel from the map's edges and the current obstacle
@@ -26,18 +27,20 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
-from shapely.geometry import Point
+from shapely.geometry import MultiPolygon, Point
 
 from maps import HarbourMap
 from planners.convex_set import ConvexSet, accept_new_set, convex_set
 from planners.docking import config
 from planners.docking.config import DockingWeights, Transcription
 from planners.docking.ocp import DockingOCP, OcpSolution
+from planners.nlp import plan_status
 from planners.symbolic import built_once
-from planners.types import PlanResult, PlanStatus, Trajectory, TrajectoryPoint
+from planners.types import PlanResult, PlanStatus, Trajectory
 from vessel.angles import wrap_angle
 from vessel.footprint import footprint_ned
 from vessel.params import PARAMS
+from vessel.setpoint import Setpoint
 from vessel.thrusters import thrust_matrix
 
 NO_POINTS = np.empty((0, 2))
@@ -84,7 +87,7 @@ class DockingMPC:
     def due(self, now: float) -> bool:
         return now >= self._tried_at + self.replan_period_s
 
-    def reference(self, now: float) -> TrajectoryPoint | None:
+    def reference(self, now: float) -> Setpoint | None:
         return None if self.trajectory is None else self.trajectory.sample(now)
 
     def replan(self, now: float, eta, nu, obstacle_points=NO_POINTS) -> PlanResult:
@@ -116,7 +119,7 @@ class DockingMPC:
         solution, solve_times = self._solve(now, x0, A, b)
         solve_times["convex_set_s"] = set_s
         if not usable(solution):
-            status = PlanStatus.after_ipopt(solution.return_status)
+            status = plan_status(solution.return_status, solution.success)
             return PlanResult(
                 status,
                 None,
@@ -208,9 +211,15 @@ def unmapped_points(points: np.ndarray, harbour: HarbourMap) -> np.ndarray:
     the K = 8 nearest then all come from one stretch of coast, dropping the map's other edges."""
     if not len(points):
         return points
-    far = shapely.distance(harbour.land, shapely.points(points)) > config.MAPPED_TOLERANCE_M
+    far = ~mapped(points, harbour.land)
     _, first = np.unique(np.floor(points[far] / config.POINT_CELL_M), axis=0, return_index=True)
     return points[far][np.sort(first)]
+
+
+def mapped(points: np.ndarray, land: MultiPolygon) -> np.ndarray:
+    """Per point (n, 2): the map's own coast explains it (within MAPPED_TOLERANCE_M of land)."""
+    distance = np.asarray(shapely.distance(land, shapely.points(np.reshape(points, (-1, 2)))))
+    return distance <= config.MAPPED_TOLERANCE_M
 
 
 def _padded(convex: ConvexSet, rows: int) -> tuple[np.ndarray, np.ndarray]:

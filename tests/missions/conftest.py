@@ -31,10 +31,10 @@ def ravnkloa():
     return load_map("ravnkloa")
 
 
-def open_harness(harbour, start, planners=None, wind=WindSettings(), sensors=SensorSettings()):
+def open_harness(harbour, start, planners=None, wind=WindSettings(), sensors=SensorSettings(), lidar=None):
     """A harness on its own loopback bus, settled at `start`; the caller closes harness and bus."""
     bus = Bus(peer_config(listen=loopback_endpoint()))
-    harness = Harness(bus, harbour, planners or fake_planners(harbour), start, wind=wind, sensors=sensors)
+    harness = Harness(bus, harbour, planners or fake_planners(harbour), start, wind=wind, sensors=sensors, lidar=lidar)
     harness.run_for(SETTLE_S)
     return harness, bus
 
@@ -43,8 +43,8 @@ def open_harness(harbour, start, planners=None, wind=WindSettings(), sensors=Sen
 def harness_factory():
     opened = []
 
-    def factory(harbour, start, planners=None, wind=WindSettings(), sensors=SensorSettings()):
-        harness, bus = open_harness(harbour, start, planners, wind, sensors)
+    def factory(harbour, start, planners=None, wind=WindSettings(), sensors=SensorSettings(), lidar=None):
+        harness, bus = open_harness(harbour, start, planners, wind, sensors, lidar)
         opened.append((harness, bus))
         return harness
 

@@ -19,6 +19,7 @@ from missions.planning import Planners
 from missions.runner import MissionRunner
 from navigation.node import NavigationNode
 from sim.config import SensorSettings, SimConfig
+from sim.lidar import LidarConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
 from sim.wind import WindSettings
@@ -37,15 +38,18 @@ class Harness:
         start,
         wind: WindSettings = WindSettings(),
         sensors: SensorSettings = SensorSettings(),
+        lidar: LidarConfig | None = None,
     ):
-        """`sensors`: realistic as `make run`'s unless a test that needs ideal data says so."""
+        """`sensors`: realistic as `make run`'s unless a test that needs ideal data says so. `lidar`:
+        scan the map's coast (and unmapped obstacles, once added) at 10 Hz; none by default."""
         self.bus, self.harbour = bus, harbour
         self.sim = Simulator(
             {V: SimState(eta=np.asarray(start, dtype=float))},
             bus=bus,
-            config=SimConfig(sensors=sensors),
+            config=SimConfig(sensors=sensors, lidar=lidar),
             time_scale="max",
             wind=wind,
+            obstacles=harbour.land_edges,
             origin=harbour.origin,
         )
         self.observer = NavigationNode(bus, V)

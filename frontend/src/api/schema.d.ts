@@ -4,6 +4,47 @@
  */
 
 export interface paths {
+    "/api/v1/alarms": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Alarms
+         * @description Alarms in every state, newest first (kept across restarts); `active=true`: the operator's list.
+         */
+        get: operations["list_alarms_api_v1_alarms_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/alarms/{alarm_id}/acknowledge": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Acknowledge Alarm
+         * @description An active alarm stays active, acknowledged; a rectified one clears. Acknowledging one that is
+         *     acknowledged (or cleared) already changes nothing and answers it as it is, with who acknowledged it.
+         */
+        post: operations["acknowledge_alarm_api_v1_alarms__alarm_id__acknowledge_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/audit": {
         parameters: {
             query?: never;
@@ -259,28 +300,29 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/v1/sim/faults": {
+    "/api/v1/sim/obstacles": {
         parameters: {
             query?: never;
             header?: never;
             path?: never;
             cookie?: never;
         };
-        /** List Faults */
-        get: operations["list_faults_api_v1_sim_faults_get"];
+        /** List Obstacles */
+        get: operations["list_obstacles_api_v1_sim_obstacles_get"];
         put?: never;
         /**
-         * Add Fault
-         * @description Inject a fault into the simulated vessel, now or at start_t, for duration_s or until deleted.
+         * Add Obstacle
+         * @description A static polygon the simulated lidar sees and the map does not (a moored boat, a pontoon); the
+         *     mission metrics count the hull's clearance to it.
          */
-        post: operations["add_fault_api_v1_sim_faults_post"];
+        post: operations["add_obstacle_api_v1_sim_obstacles_post"];
         delete?: never;
         options?: never;
         head?: never;
         patch?: never;
         trace?: never;
     };
-    "/api/v1/sim/faults/{fault_id}": {
+    "/api/v1/sim/obstacles/{obstacle_id}": {
         parameters: {
             query?: never;
             header?: never;
@@ -290,8 +332,8 @@ export interface paths {
         get?: never;
         put?: never;
         post?: never;
-        /** Remove Fault */
-        delete: operations["remove_fault_api_v1_sim_faults__fault_id__delete"];
+        /** Remove Obstacle */
+        delete: operations["remove_obstacle_api_v1_sim_obstacles__obstacle_id__delete"];
         options?: never;
         head?: never;
         patch?: never;
@@ -312,27 +354,6 @@ export interface paths {
          *     vessel's state shows the pose, so a mission created next starts from there.
          */
         post: operations["reset_api_v1_sim_reset_post"];
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
-    "/api/v1/sim/sensors": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        /** Get Sensors */
-        get: operations["get_sensors_api_v1_sim_sensors_get"];
-        /**
-         * Set Sensors
-         * @description Set some of the simulated sensors' error levels at once (the others keep theirs).
-         */
-        put: operations["set_sensors_api_v1_sim_sensors_put"];
-        post?: never;
         delete?: never;
         options?: never;
         head?: never;
@@ -560,6 +581,23 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/whoami": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Whoami */
+        get: operations["whoami_api_v1_whoami_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -602,6 +640,203 @@ export interface components {
              */
             vessel?: string | null;
         };
+        /** AlarmAcknowledge */
+        AlarmAcknowledge: {
+            /**
+             * By
+             * @description who acknowledges, as the console or script names its operator; default 'operator'
+             */
+            by?: string | null;
+        };
+        /**
+         * AlarmMessage
+         * @description An alarm, at each change of its state (GET /alarms gives them all); those not cleared at once on connecting.
+         */
+        AlarmMessage: {
+            /**
+             * Acknowledged At
+             * @description UTC
+             * @default null
+             */
+            acknowledged_at?: string | null;
+            /**
+             * Acknowledged By
+             * @description who acknowledged it
+             * @default null
+             */
+            acknowledged_by?: string | null;
+            /**
+             * Acknowledged T
+             * @description bus time, s
+             * @default null
+             */
+            acknowledged_t?: number | null;
+            /**
+             * Cleared At
+             * @description UTC
+             * @default null
+             */
+            cleared_at?: string | null;
+            /**
+             * Cleared T
+             * @description bus time, s
+             * @default null
+             */
+            cleared_t?: number | null;
+            /** Id */
+            id: number;
+            /**
+             * Key
+             * @description the condition it is about; one alarm per vessel and key until it is cleared
+             */
+            key: string;
+            /**
+             * Raised At
+             * Format: date-time
+             * @description wall-clock time it was raised, UTC
+             */
+            raised_at: string;
+            /**
+             * Raised T
+             * @description bus time it was raised, s
+             */
+            raised_t: number;
+            /**
+             * Rectified At
+             * @description UTC
+             * @default null
+             */
+            rectified_at?: string | null;
+            /**
+             * Rectified T
+             * @description bus time its condition went, s
+             * @default null
+             */
+            rectified_t?: number | null;
+            /**
+             * Revision
+             * @description counts its changes from 1: of two copies of an alarm, the higher is newer
+             */
+            revision: number;
+            /**
+             * Severity
+             * @enum {string}
+             */
+            severity: "alarm" | "warning" | "caution";
+            /**
+             * Source
+             * @description who raised it: 'health', 'missions' or a vessel-side component
+             */
+            source: string;
+            /**
+             * State
+             * @enum {string}
+             */
+            state: "active_unacknowledged" | "active_acknowledged" | "rectified_unacknowledged" | "cleared";
+            /**
+             * T
+             * @description bus time it was sent at, s
+             */
+            t: number;
+            /**
+             * Text
+             * @description one sentence
+             */
+            text: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "alarm";
+            /** Vessel */
+            vessel: string;
+        };
+        /**
+         * AlarmPublic
+         * @description An alarm the operator must acknowledge: IMO bridge alert management's severity, IEC 62923-1's state.
+         */
+        AlarmPublic: {
+            /**
+             * Acknowledged At
+             * @description UTC
+             */
+            acknowledged_at?: string | null;
+            /**
+             * Acknowledged By
+             * @description who acknowledged it
+             */
+            acknowledged_by?: string | null;
+            /**
+             * Acknowledged T
+             * @description bus time, s
+             */
+            acknowledged_t?: number | null;
+            /**
+             * Cleared At
+             * @description UTC
+             */
+            cleared_at?: string | null;
+            /**
+             * Cleared T
+             * @description bus time, s
+             */
+            cleared_t?: number | null;
+            /** Id */
+            id: number;
+            /**
+             * Key
+             * @description the condition it is about; one alarm per vessel and key until it is cleared
+             */
+            key: string;
+            /**
+             * Raised At
+             * Format: date-time
+             * @description wall-clock time it was raised, UTC
+             */
+            raised_at: string;
+            /**
+             * Raised T
+             * @description bus time it was raised, s
+             */
+            raised_t: number;
+            /**
+             * Rectified At
+             * @description UTC
+             */
+            rectified_at?: string | null;
+            /**
+             * Rectified T
+             * @description bus time its condition went, s
+             */
+            rectified_t?: number | null;
+            /**
+             * Revision
+             * @description counts its changes from 1: of two copies of an alarm, the higher is newer
+             */
+            revision: number;
+            /**
+             * Severity
+             * @enum {string}
+             */
+            severity: "alarm" | "warning" | "caution";
+            /**
+             * Source
+             * @description who raised it: 'health', 'missions' or a vessel-side component
+             */
+            source: string;
+            /**
+             * State
+             * @enum {string}
+             */
+            state: "active_unacknowledged" | "active_acknowledged" | "rectified_unacknowledged" | "cleared";
+            /**
+             * Text
+             * @description one sentence
+             */
+            text: string;
+            /** Vessel */
+            vessel: string;
+        };
         /** AuditEntry */
         AuditEntry: {
             /** Accepted */
@@ -636,8 +871,6 @@ export interface components {
         ClockPublic: {
             /** Running */
             running: boolean;
-            /** @description the simulated sensors' levels now */
-            sensors?: components["schemas"]["SensorsPublic"] | null;
             /**
              * T
              * @description sim time, s
@@ -898,109 +1131,11 @@ export interface components {
             /** Vessel */
             vessel: string;
         };
-        /**
-         * FaultCreate
-         * @description A fault to inject: the kind's own fields (numbers) beside these, e.g. `"north_m": 3` for
-         *     `gnss_jump`. Kinds: gnss_loss, gnss_degraded {sigma_m}, gnss_jump {north_m, east_m},
-         *     heading_loss, nav_dropout.
-         */
-        FaultCreate: ({
-            /**
-             * Duration S
-             * @description s it lasts (default: until deleted)
-             */
-            duration_s?: number | null;
-            /**
-             * Kind
-             * @example gnss_jump
-             */
-            kind: string;
-            /**
-             * Start T
-             * @description sim time it starts, s (default: now)
-             */
-            start_t?: number | null;
-            /**
-             * Vessel
-             * @example milliampere
-             */
-            vessel: string;
-        } & {
-            [key: string]: unknown;
-        }) & ({
-            duration_s?: unknown;
-            /** @constant */
-            kind: "gnss_loss";
-            start_t?: unknown;
-            vessel?: unknown;
-        } | {
-            duration_s?: unknown;
-            /** @constant */
-            kind: "gnss_degraded";
-            /**
-             * Sigma M
-             * @description m, 1-sigma per horizontal axis
-             */
-            sigma_m: number;
-            start_t?: unknown;
-            vessel?: unknown;
-        } | {
-            duration_s?: unknown;
-            /** East M */
-            east_m: number;
-            /** @constant */
-            kind: "gnss_jump";
-            /** North M */
-            north_m: number;
-            start_t?: unknown;
-            vessel?: unknown;
-        } | {
-            duration_s?: unknown;
-            /** @constant */
-            kind: "heading_loss";
-            start_t?: unknown;
-            vessel?: unknown;
-        } | {
-            duration_s?: unknown;
-            /** @constant */
-            kind: "nav_dropout";
-            start_t?: unknown;
-            vessel?: unknown;
-        });
-        /**
-         * FaultPublic
-         * @description An injected fault, with its kind's own fields beside these.
-         */
-        FaultPublic: {
-            /**
-             * Active
-             * @description acting now
-             */
-            active: boolean;
-            /**
-             * Duration S
-             * @description s; null: until deleted
-             */
-            duration_s: number | null;
-            /** Id */
-            id: string;
-            /** Kind */
-            kind: string;
-            /**
-             * Start T
-             * @description sim s
-             */
-            start_t: number;
-            /** Vessel */
-            vessel: string;
-        } & {
-            [key: string]: unknown;
-        };
         /** Health */
         Health: {
             /**
              * Components
-             * @description simulator, observer (the navigation observer), control (the DP node), runner and planners, each at its worst over the vessels; empty before the server has started
+             * @description simulator, control (the DP node), runner and planners, each at its worst over the vessels; empty before the server has started
              */
             components?: {
                 [key: string]: components["schemas"]["ComponentPublic"];
@@ -1213,9 +1348,14 @@ export interface components {
             eta_s?: number | null;
             /**
              * Min Clearance M
-             * @description hull to land; null before the first navigation
+             * @description hull to land or an unmapped obstacle (0: contact); null before the first navigation
              */
             min_clearance_m: number | null;
+            /**
+             * Min Obstacle Clearance M
+             * @description hull to the simulated world's unmapped obstacles (0: contact); null while none
+             */
+            min_obstacle_clearance_m?: number | null;
         };
         /** MissionPublic */
         MissionPublic: {
@@ -1254,42 +1394,73 @@ export interface components {
             data: components["schemas"]["MissionPublic"][];
         };
         /**
-         * NavQualityPublic
-         * @description How good the navigation estimate is (the observer's covariance, and what the GNSS does for it).
+         * ObstacleCreate
+         * @description A static obstacle the simulated lidar sees and the map does not: a moored boat, a pontoon.
          */
-        NavQualityPublic: {
+        ObstacleCreate: {
             /**
-             * Heading Aiding
-             * @description the same for the GNSS heading
+             * Id
+             * @example moored-boat
+             */
+            id?: string | null;
+            /**
+             * Polygon
+             * @description its corners [north, east], m, NED, in order around it
+             * @example [
+             *       [
+             *         47,
+             *         25
+             *       ],
+             *       [
+             *         47,
+             *         35
+             *       ],
+             *       [
+             *         49.9,
+             *         35
+             *       ],
+             *       [
+             *         49.9,
+             *         25
+             *       ]
+             *     ]
+             */
+            polygon: number[][];
+        };
+        /** ObstaclePublic */
+        ObstaclePublic: {
+            /** Id */
+            id: string;
+            /**
+             * Polygon
+             * @description corners [north, east], m, NED
+             */
+            polygon: number[][];
+        };
+        /**
+         * ObstaclesMessage
+         * @description The lidar points the vessel's perception keeps as obstacles the map lacks, what its docking
+         *     planner is handed (missions.perception), twice a second (missions.config.PERCEIVED_PERIOD_S).
+         */
+        ObstaclesMessage: {
+            /**
+             * Points
+             * @description [north, east] m: persistent, off the own hull and the coast
+             */
+            points: [
+                number,
+                number
+            ][];
+            /**
+             * T
+             * @description bus time it was sent at, s
+             */
+            t: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
              * @enum {string}
              */
-            heading_aiding: "gnss" | "rejected" | "lost";
-            /**
-             * Heading Std Deg
-             * @description 1-sigma, deg
-             */
-            heading_std_deg: number;
-            /**
-             * Position Aiding
-             * @description the last GNSS position: used, rejected as a jump, or none valid (coasting on the IMU)
-             * @enum {string}
-             */
-            position_aiding: "gnss" | "rejected" | "lost";
-            /**
-             * Position Std M
-             * @description 1-sigma along the worse horizontal axis, m
-             */
-            position_std_m: number;
-            /**
-             * Speed Std
-             * @description 1-sigma along the worse horizontal axis, m/s
-             */
-            speed_std: number;
-            /**
-             * Valid
-             * @description false: no estimate good enough to steer by
-             */
-            valid: boolean;
+            type: "obstacles";
         };
         /**
          * PlanMessage
@@ -1426,75 +1597,6 @@ export interface components {
              */
             reason: string;
         };
-        /**
-         * SensorsPublic
-         * @description The simulated sensors' error levels (PUT: any subset; the rest keep theirs).
-         */
-        SensorsPublic: {
-            /**
-             * Ais Loss
-             * @description fraction of AIS reports lost
-             */
-            ais_loss: number;
-            /**
-             * Ais Period S
-             * @description s between a target's AIS reports
-             */
-            ais_period_s: number;
-            /**
-             * Ais Sigma M
-             * @description AIS position noise, 1-sigma per axis, m
-             */
-            ais_sigma_m: number;
-            /**
-             * Gnss Sigma M
-             * @description GNSS position noise, 1-sigma per axis, m
-             */
-            gnss_sigma_m: number;
-            /**
-             * Heading Sigma Deg
-             * @description GNSS heading noise, 1-sigma, deg
-             */
-            heading_sigma_deg: number;
-            /**
-             * Lidar Rain Rate
-             * @description fraction of lidar rays returning from rain
-             */
-            lidar_rain_rate: number;
-        };
-        /** SensorsUpdate */
-        SensorsUpdate: {
-            /**
-             * Ais Loss
-             * @example 0.1
-             */
-            ais_loss?: number | null;
-            /**
-             * Ais Period S
-             * @example 5
-             */
-            ais_period_s?: number | null;
-            /**
-             * Ais Sigma M
-             * @example 3
-             */
-            ais_sigma_m?: number | null;
-            /**
-             * Gnss Sigma M
-             * @example 0.02
-             */
-            gnss_sigma_m?: number | null;
-            /**
-             * Heading Sigma Deg
-             * @example 0.1
-             */
-            heading_sigma_deg?: number | null;
-            /**
-             * Lidar Rain Rate
-             * @example 0.02
-             */
-            lidar_rain_rate?: number | null;
-        };
         /** SimReset */
         SimReset: {
             /**
@@ -1549,11 +1651,6 @@ export interface components {
              * @enum {string}
              */
             mode: "auto" | "safe" | "idle";
-            /**
-             * @description null when the navigation comes from a source without an observer
-             * @default null
-             */
-            nav_quality?: components["schemas"]["NavQualityPublic"] | null;
             pose: components["schemas"]["PosePublic"];
             /**
              * Stale
@@ -1670,7 +1767,7 @@ export interface components {
             t_crit?: number | null;
         };
         /** TelemetryMessage */
-        TelemetryMessage: components["schemas"]["StateMessage"] | components["schemas"]["PlanMessage"] | components["schemas"]["MissionMessage"] | components["schemas"]["LidarMessage"] | components["schemas"]["TrafficMessage"] | components["schemas"]["TracksMessage"] | components["schemas"]["ConvexSetMessage"] | components["schemas"]["EventMessage"] | components["schemas"]["SituationsMessage"] | components["schemas"]["HealthMessage"] | components["schemas"]["ErrorMessage"];
+        TelemetryMessage: components["schemas"]["StateMessage"] | components["schemas"]["PlanMessage"] | components["schemas"]["MissionMessage"] | components["schemas"]["LidarMessage"] | components["schemas"]["ObstaclesMessage"] | components["schemas"]["TrafficMessage"] | components["schemas"]["TracksMessage"] | components["schemas"]["ConvexSetMessage"] | components["schemas"]["EventMessage"] | components["schemas"]["SituationsMessage"] | components["schemas"]["HealthMessage"] | components["schemas"]["AlarmMessage"] | components["schemas"]["ErrorMessage"];
         /** ThrusterPublic */
         ThrusterPublic: {
             /** Azimuth Deg */
@@ -1905,8 +2002,6 @@ export interface components {
              * @enum {string}
              */
             mode: "auto" | "safe" | "idle";
-            /** @description null when the navigation comes from a source without an observer */
-            nav_quality?: components["schemas"]["NavQualityPublic"] | null;
             pose: components["schemas"]["PosePublic"];
             /**
              * Stale
@@ -1920,6 +2015,15 @@ export interface components {
             thrusters: components["schemas"]["ThrusterPublic"][];
             velocity: components["schemas"]["Velocity"];
             wind: components["schemas"]["WindPublic"] | null;
+        };
+        /** WhoAmIPublic */
+        WhoAmIPublic: {
+            /**
+             * Role
+             * @description an observer reads; an operator also commands
+             * @enum {string}
+             */
+            role: "operator" | "observer";
         };
         /** WindPublic */
         WindPublic: {
@@ -1951,6 +2055,130 @@ export interface components {
 }
 export type $defs = Record<string, never>;
 export interface operations {
+    list_alarms_api_v1_alarms_get: {
+        parameters: {
+            query?: {
+                vessel?: string | null;
+                /** @description only those not yet cleared: active, or rectified and not yet acknowledged */
+                active?: boolean;
+                limit?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AlarmPublic"][];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    acknowledge_alarm_api_v1_alarms__alarm_id__acknowledge_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description as GET /alarms gives it */
+                alarm_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: {
+            content: {
+                "application/json": components["schemas"]["AlarmAcknowledge"] | null;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AlarmPublic"];
+                };
+            };
+            /** @description The body is not JSON text in UTF-8 */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Unknown alarm */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The body is over 1024 KiB */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
     list_commands_api_v1_audit_get: {
         parameters: {
             query?: {
@@ -2649,7 +2877,7 @@ export interface operations {
             };
         };
     };
-    list_faults_api_v1_sim_faults_get: {
+    list_obstacles_api_v1_sim_obstacles_get: {
         parameters: {
             query?: never;
             header?: never;
@@ -2664,7 +2892,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["FaultPublic"][];
+                    "application/json": components["schemas"]["ObstaclePublic"][];
                 };
             };
             /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
@@ -2687,7 +2915,7 @@ export interface operations {
             };
         };
     };
-    add_fault_api_v1_sim_faults_post: {
+    add_obstacle_api_v1_sim_obstacles_post: {
         parameters: {
             query?: never;
             header?: never;
@@ -2696,7 +2924,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": components["schemas"]["FaultCreate"];
+                "application/json": components["schemas"]["ObstacleCreate"];
             };
         };
         responses: {
@@ -2706,7 +2934,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["FaultPublic"];
+                    "application/json": components["schemas"]["ObstaclePublic"];
                 };
             };
             /** @description The body is not JSON text in UTF-8 */
@@ -2736,16 +2964,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description No such vessel */
-            404: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description start_t is past: the simulator's clock is beyond it */
+            /** @description The id is taken */
             409: {
                 headers: {
                     [name: string]: unknown;
@@ -2763,7 +2982,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description An unknown kind or a wrong field */
+            /** @description The polygon crosses itself, has no area, or lies on land or on a vessel */
             422: {
                 headers: {
                     [name: string]: unknown;
@@ -2783,12 +3002,12 @@ export interface operations {
             };
         };
     };
-    remove_fault_api_v1_sim_faults__fault_id__delete: {
+    remove_obstacle_api_v1_sim_obstacles__obstacle_id__delete: {
         parameters: {
             query?: never;
             header?: never;
             path: {
-                fault_id: string;
+                obstacle_id: string;
             };
             cookie?: never;
         };
@@ -2819,7 +3038,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description No such fault */
+            /** @description No such obstacle */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2916,122 +3135,6 @@ export interface operations {
                 };
             };
             /** @description The pose puts the hull on land */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
-            503: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-        };
-    };
-    get_sensors_api_v1_sim_sensors_get: {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["SensorsPublic"];
-                };
-            };
-            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
-            401: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
-            503: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-        };
-    };
-    set_sensors_api_v1_sim_sensors_put: {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        requestBody: {
-            content: {
-                "application/json": components["schemas"]["SensorsUpdate"];
-            };
-        };
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["SensorsPublic"];
-                };
-            };
-            /** @description The body is not JSON text in UTF-8 */
-            400: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
-            401: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description A command, and the token is an observer's: only an operator token commands */
-            403: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description The body is over 1024 KiB */
-            413: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ErrorPublic"];
-                };
-            };
-            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
             422: {
                 headers: {
                     [name: string]: unknown;
@@ -3894,6 +3997,35 @@ export interface operations {
             };
             /** @description No navigation yet */
             503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    whoami_api_v1_whoami_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WhoAmIPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
                 headers: {
                     [name: string]: unknown;
                 };
