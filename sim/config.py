@@ -82,9 +82,9 @@ manoeuvre, where a scale near zero would freeze the world (1e-308 was accepted b
 @dataclass(frozen=True)
 class SensorSettings:
     """The error levels of the simulated sensors, standard deviations of white noise (radians
-    inside; PUT /sim/sensors sets the first three at run time, with the AIS levels of
-    sim.ais.AisConfig). The defaults are the realistic ones
-    `make run` uses; IDEAL_SENSORS below is for tests that need perfect data."""
+    inside; PUT /sim/sensors sets the GNSS levels at run time, with the AIS levels of
+    sim.ais.AisConfig and the lidar's rain of sim.lidar.LidarConfig). The defaults are the realistic
+    ones `make run` uses; IDEAL_SENSORS below is for tests that need perfect data."""
 
     gnss_sigma_m: float = 0.02
     """Choice: per horizontal axis, the order of a dual-antenna RTK fix (issue 18, for the VS330's
@@ -92,10 +92,6 @@ class SensorSettings:
     degraded-GNSS fault (sim.faults) stand for."""
     heading_sigma_rad: float = math.radians(0.1)
     """Choice: 0.1 deg, the order of a dual-antenna GNSS compass on milliAmpere's baseline (issue 18)."""
-    lidar_rain_rate: float = 0.0
-    """Choice: fraction of lidar rays that return from a raindrop, per scan. Dry by default: Paper G's
-    trials met one spurious return in one run (E1 at 25.8 s), too rare to call a rate; rain is a
-    condition an operator or a test sets (issue 18's docking test: 0.02)."""
     accel_sigma: float = 0.03
     """Choice: m/s2 per 10 Hz IMU sample, for a MEMS accelerometer on a small hull: well above a
     MEMS sensor's own noise (about 1e-3 m/s2 at this rate) to stand for engine vibration and the
@@ -106,8 +102,8 @@ class SensorSettings:
 
 IDEAL_SENSORS = SensorSettings(gnss_sigma_m=0.0, heading_sigma_rad=0.0, accel_sigma=0.0, gyro_sigma=0.0)
 """Perfect vessel sensors, for tests that need ideal data and say so: the observer then reproduces the
-true state (its yaw rate is the mean over the last sample period). AIS has levels of its own
-(SimConfig.ais, sim.ais.AisConfig)."""
+true state (its yaw rate is the mean over the last sample period). AIS and the lidar have levels of
+their own (SimConfig.ais, sim.ais.AisConfig; SimConfig.lidar, sim.lidar.LidarConfig)."""
 
 
 @dataclass(frozen=True)
@@ -117,7 +113,8 @@ class SimConfig:
     seed: int = 0
     lidar: LidarConfig | None = None
     """Scan and publish lidar with the other outputs when set: 10 Hz, the Velodyne VLP-16's rate
-    (Paper G Table 1). A scan costs about a millisecond, so runs that need none leave it off."""
+    (Paper G Table 1). A scan costs about a millisecond, so runs that need none leave it off. Its rain
+    (`spurious_probability`) is set at run time by PUT /sim/sensors too, as `lidar_rain_rate`."""
     sensors: SensorSettings = field(default_factory=SensorSettings)
     """The levels at the start (PUT /sim/sensors changes them while it runs)."""
     ais: AisConfig | None = field(default_factory=AisConfig)

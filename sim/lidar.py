@@ -31,7 +31,10 @@ class LidarConfig:
     step: float = np.radians(0.2)  # rad between rays (issue 4)
     range_noise_std: float = 0.03  # m, the VLP-16 datasheet's +-3 cm
     dropout_probability: float = 0.0  # per ray: no return
-    spurious_probability: float = 0.0  # per ray: a near return from rain instead
+    # Per ray: a near return from rain instead (PUT /sim/sensors' lidar_rain_rate). Dry by default:
+    # Paper G's trials met one spurious return in one run (E1 at 25.8 s), too rare to call a rate;
+    # rain is a condition an operator or a test sets (the lidar docking test: 0.02).
+    spurious_probability: float = 0.0
     spurious_range: tuple[float, float] = (0.5, 5.0)  # m, where such a return lies (uniform)
 
 

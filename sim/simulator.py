@@ -79,7 +79,7 @@ from sim.config import (
     SimConfig,
 )
 from sim.faults import FaultError, Faults
-from sim.lidar import Lidar
+from sim.lidar import Lidar, LidarConfig
 from sim.plant import Plant, SimState, ThrusterCmd
 from sim.sensors import gnss, imu, truth
 from sim.traffic import Target, advance, segments
@@ -172,7 +172,9 @@ class Simulator:
         self._unmapped_edges = unmapped.edges([])
         self._obstacles_heard = False  # so the world hears once that the last obstacle has gone
         self._obstacle_ids = itertools.count(1)  # names the ones added without an id
-        self.lidar = Lidar(config.lidar) if config.lidar is not None else None
+        self.lidar_levels: LidarConfig = config.lidar or LidarConfig()
+        """The lidar's levels now (PUT /sim/sensors sets its rain), held even where no lidar scans."""
+        self.lidar = Lidar(self.lidar_levels) if config.lidar is not None else None
         self.wind = WindField(wind, wind_rng)
         self.wind_ne = np.zeros(2)
         self.traffic: dict[str, Target] = {}
@@ -416,12 +418,18 @@ class Simulator:
         self._publish_obstacles()
 
     def _set_sensors(self, request: SetSensors) -> None:
+        """PUT /sim/sensors: the GNSS levels to the sensors, the AIS ones to the transmitters, the rain
+        to the lidar (its spurious_probability); each replaced whole, the others keeping theirs."""
         levels = request.model_dump(exclude={"op"}, exclude_none=True)
         ais = {name: levels.pop(f"ais_{name}") for name in ("period_s", "sigma_m", "loss") if f"ais_{name}" in levels}
+        rain = {"spurious_probability": levels.pop("lidar_rain_rate")} if "lidar_rain_rate" in levels else {}
         self.sensors = replace(self.sensors, **levels)
         self.ais_levels = replace(self.ais_levels, **ais)
+        self.lidar_levels = replace(self.lidar_levels, **rain)
         if self.ais is not None:
             self.ais.config = self.ais_levels
+        if self.lidar is not None:
+            self.lidar.config = self.lidar_levels
 
     def _reply(self, error: str | None = None, fault_id: str | None = None) -> SimReply:
         return SimReply(
@@ -447,7 +455,7 @@ class Simulator:
             ais_period_s=ais.period_s,
             ais_sigma_m=ais.sigma_m,
             ais_loss=ais.loss,
-            lidar_rain_rate=s.lidar_rain_rate,
+            lidar_rain_rate=self.lidar_levels.spurious_probability,
         )
 
     def clock(self) -> Clock:

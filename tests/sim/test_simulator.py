@@ -19,6 +19,7 @@ from bus.messages import (
     ImuSample,
     LidarScan,
     ResetVessel,
+    SetSensors,
     SetTimeScale,
     SetWind,
     SimReply,
@@ -283,6 +284,25 @@ def test_lidar_scans_are_published_with_the_outputs(bus):
     points = np.array(scans[-1].points)
     assert len(points) > 1000  # a walled basin returns nearly every ray
     assert np.all(np.hypot(*(points - berth.eta[:2]).T) <= 100.0 + 0.2)
+
+
+def test_lidar_rain_set_at_run_time_reaches_the_scans():
+    """PUT /sim/sensors's lidar_rain_rate is the lidar's spurious_probability (sim.lidar): in open water
+    a dry lidar returns nothing, and in 10 % rain a tenth of its rays return from 0.5-5 m."""
+    sim = Simulator({V: SimState()}, config=SimConfig(lidar=LidarConfig(spurious_probability=0.02)))
+    assert sim.sensor_levels().lidar_rain_rate == 0.02  # the lidar's own level until one is set
+    dry = sim.submit(SimRequest(request=SetSensors(lidar_rain_rate=0.0)))
+    assert dry.sensors is not None and dry.sensors.lidar_rain_rate == 0.0
+    assert [sim.scan(V).points for _ in range(10)] == [()] * 10
+    rainy = sim.submit(SimRequest(request=SetSensors(lidar_rain_rate=0.1)))
+    assert rainy.sensors is not None and rainy.sensors.lidar_rain_rate == 0.1
+    assert rainy.sensors.gnss_sigma_m == 0.02  # the others keep theirs
+    assert sim.lidar is not None
+    rays = len(sim.lidar.angles)  # 1800, one per 0.2 deg
+    scans = [np.array(sim.scan(V).points) for _ in range(10)]
+    assert 0.08 * rays < np.mean([len(s) for s in scans]) < 0.12 * rays
+    ranges = np.hypot(*np.concatenate(scans).T)
+    assert ranges.min() >= 0.5 - 1e-3 and ranges.max() <= 5.0 + 1e-3
 
 
 @pytest.mark.parametrize("time_scale, scans_in_5_s", [(1.0, 50), (4.0, 25), (10.0, 10), ("max", 50)])
