@@ -5,8 +5,8 @@
 - observer: the navigation observer on Paper H's Brattøra crossing in 3 m/s gusty wind with the
   default sensor noise, without and with two 3 m GNSS jumps (at 170 s and 660 s, 5 s each):
   position and heading error of the estimate (RMS and max) beside the raw GNSS's, and the speed error.
-- perception: the perception filter's time per scan (p95) for a quay scan (bench._perception, from
-  the lidar work; not in this branch yet).
+- perception: the lidar perception's time per scan (p50 and p95, wall and CPU) for a quay scan at
+  Ravnkloa with a moored boat and at Brattøra, in 2 % rain (bench._perception).
 - tracker: the AIS tracker's position error per target at 5 s and 10 s report periods
   (bench._tracking).
 
@@ -25,7 +25,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from bench import _tracking as tracking
+from bench import _perception, _tracking
 from bench.crossing import LIMIT_S, SETTLE_S, planners_for
 from bus import keys
 from bus.messages import GnssFix, Nav
@@ -97,15 +97,15 @@ def observer(args: argparse.Namespace) -> None:
         crossing(args.transit, jumps)
 
 
+def perception(_args: argparse.Namespace) -> None:
+    _perception.report()
+
+
 def tracker(_args: argparse.Namespace) -> None:
-    tracking.report()
+    _tracking.report()
 
 
-SECTIONS: list[Callable[[argparse.Namespace], None]] = [
-    observer,
-    # perception: the lidar work's bench._perception.report() takes its place here, between the two.
-    tracker,
-]
+SECTIONS: list[Callable[[argparse.Namespace], None]] = [observer, perception, tracker]
 """The sections, in order, one function each, as the module docstring lists them."""
 
 
