@@ -8,29 +8,12 @@ The bus is configured from FERRY_ZENOH_* (bus.session.BusConfig.from_env). Stops
 
 from __future__ import annotations
 
-import argparse
-import logging
-import signal
-import threading
-
-from bus.keys import DEFAULT_VESSEL
-from bus.session import Bus, BusConfig
+from bus.process import run_node
 from control.node import ControlNode
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(prog="python -m control", description=(__doc__ or "").partition("\n")[0])
-    parser.add_argument("--vessel", default=DEFAULT_VESSEL)
-    args = parser.parse_args()
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    stop = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    signal.signal(signal.SIGINT, lambda *_: stop.set())
-    with Bus(BusConfig.from_env()) as bus:
-        node = ControlNode(bus, args.vessel)
-        logging.info("DP control for %s", args.vessel)
-        stop.wait()
-        node.close()
+    run_node("python -m control", __doc__, ControlNode, "DP control")
 
 
 if __name__ == "__main__":

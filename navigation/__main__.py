@@ -10,29 +10,12 @@ FERRY_ZENOH_* (bus.session.BusConfig.from_env). Stops on SIGINT/SIGTERM.
 
 from __future__ import annotations
 
-import argparse
-import logging
-import signal
-import threading
-
-from bus.keys import DEFAULT_VESSEL
-from bus.session import Bus, BusConfig
+from bus.process import run_node
 from navigation.node import NavigationNode
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(prog="python -m navigation", description=(__doc__ or "").partition("\n")[0])
-    parser.add_argument("--vessel", default=DEFAULT_VESSEL)
-    args = parser.parse_args()
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    stop = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    signal.signal(signal.SIGINT, lambda *_: stop.set())
-    with Bus(BusConfig.from_env()) as bus:
-        node = NavigationNode(bus, args.vessel)
-        logging.info("Navigation observer for %s", args.vessel)
-        stop.wait()
-        node.close()
+    run_node("python -m navigation", __doc__, NavigationNode, "Navigation observer")
 
 
 if __name__ == "__main__":
