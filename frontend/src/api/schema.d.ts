@@ -300,6 +300,44 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/sim/faults": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Faults */
+        get: operations["list_faults_api_v1_sim_faults_get"];
+        put?: never;
+        /**
+         * Add Fault
+         * @description Inject a fault into the simulated vessel, now or at start_t, for duration_s or until deleted.
+         */
+        post: operations["add_fault_api_v1_sim_faults_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/sim/faults/{fault_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        post?: never;
+        /** Remove Fault */
+        delete: operations["remove_fault_api_v1_sim_faults__fault_id__delete"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/sim/obstacles": {
         parameters: {
             query?: never;
@@ -354,6 +392,27 @@ export interface paths {
          *     vessel's state shows the pose, so a mission created next starts from there.
          */
         post: operations["reset_api_v1_sim_reset_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/sim/sensors": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Get Sensors */
+        get: operations["get_sensors_api_v1_sim_sensors_get"];
+        /**
+         * Set Sensors
+         * @description Set some of the simulated sensors' error levels at once (the others keep theirs).
+         */
+        put: operations["set_sensors_api_v1_sim_sensors_put"];
+        post?: never;
         delete?: never;
         options?: never;
         head?: never;
@@ -871,6 +930,8 @@ export interface components {
         ClockPublic: {
             /** Running */
             running: boolean;
+            /** @description the simulated sensors' levels now */
+            sensors?: components["schemas"]["SensorsPublic"] | null;
             /**
              * T
              * @description sim time, s
@@ -1131,11 +1192,109 @@ export interface components {
             /** Vessel */
             vessel: string;
         };
+        /**
+         * FaultCreate
+         * @description A fault to inject: the kind's own fields (numbers) beside these, e.g. `"north_m": 3` for
+         *     `gnss_jump`. Kinds: gnss_loss, gnss_degraded {sigma_m}, gnss_jump {north_m, east_m},
+         *     heading_loss, nav_dropout.
+         */
+        FaultCreate: ({
+            /**
+             * Duration S
+             * @description s it lasts (default: until deleted)
+             */
+            duration_s?: number | null;
+            /**
+             * Kind
+             * @example gnss_jump
+             */
+            kind: string;
+            /**
+             * Start T
+             * @description sim time it starts, s (default: now)
+             */
+            start_t?: number | null;
+            /**
+             * Vessel
+             * @example milliampere
+             */
+            vessel: string;
+        } & {
+            [key: string]: unknown;
+        }) & ({
+            duration_s?: unknown;
+            /** @constant */
+            kind: "gnss_loss";
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** @constant */
+            kind: "gnss_degraded";
+            /**
+             * Sigma M
+             * @description m, 1-sigma per horizontal axis
+             */
+            sigma_m: number;
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** East M */
+            east_m: number;
+            /** @constant */
+            kind: "gnss_jump";
+            /** North M */
+            north_m: number;
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** @constant */
+            kind: "heading_loss";
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** @constant */
+            kind: "nav_dropout";
+            start_t?: unknown;
+            vessel?: unknown;
+        });
+        /**
+         * FaultPublic
+         * @description An injected fault, with its kind's own fields beside these.
+         */
+        FaultPublic: {
+            /**
+             * Active
+             * @description acting now
+             */
+            active: boolean;
+            /**
+             * Duration S
+             * @description s; null: until deleted
+             */
+            duration_s: number | null;
+            /** Id */
+            id: string;
+            /** Kind */
+            kind: string;
+            /**
+             * Start T
+             * @description sim s
+             */
+            start_t: number;
+            /** Vessel */
+            vessel: string;
+        } & {
+            [key: string]: unknown;
+        };
         /** Health */
         Health: {
             /**
              * Components
-             * @description simulator, control (the DP node), runner and planners, each at its worst over the vessels; empty before the server has started
+             * @description simulator, observer (the navigation observer), control (the DP node), runner and planners, each at its worst over the vessels; empty before the server has started
              */
             components?: {
                 [key: string]: components["schemas"]["ComponentPublic"];
@@ -1394,6 +1553,44 @@ export interface components {
             data: components["schemas"]["MissionPublic"][];
         };
         /**
+         * NavQualityPublic
+         * @description How good the navigation estimate is (the observer's covariance, and what the GNSS does for it).
+         */
+        NavQualityPublic: {
+            /**
+             * Heading Aiding
+             * @description the same for the GNSS heading
+             * @enum {string}
+             */
+            heading_aiding: "gnss" | "rejected" | "lost";
+            /**
+             * Heading Std Deg
+             * @description 1-sigma, deg
+             */
+            heading_std_deg: number;
+            /**
+             * Position Aiding
+             * @description the last GNSS position: used, rejected as a jump, or none valid (coasting on the IMU)
+             * @enum {string}
+             */
+            position_aiding: "gnss" | "rejected" | "lost";
+            /**
+             * Position Std M
+             * @description 1-sigma along the worse horizontal axis, m
+             */
+            position_std_m: number;
+            /**
+             * Speed Std
+             * @description 1-sigma along the worse horizontal axis, m/s
+             */
+            speed_std: number;
+            /**
+             * Valid
+             * @description false: no estimate good enough to steer by
+             */
+            valid: boolean;
+        };
+        /**
          * ObstacleCreate
          * @description A static obstacle the simulated lidar sees and the map does not: a moored boat, a pontoon.
          */
@@ -1597,6 +1794,75 @@ export interface components {
              */
             reason: string;
         };
+        /**
+         * SensorsPublic
+         * @description The simulated sensors' error levels (PUT: any subset; the rest keep theirs).
+         */
+        SensorsPublic: {
+            /**
+             * Ais Loss
+             * @description fraction of AIS reports lost
+             */
+            ais_loss: number;
+            /**
+             * Ais Period S
+             * @description s between a target's AIS reports
+             */
+            ais_period_s: number;
+            /**
+             * Ais Sigma M
+             * @description AIS position noise, 1-sigma per axis, m
+             */
+            ais_sigma_m: number;
+            /**
+             * Gnss Sigma M
+             * @description GNSS position noise, 1-sigma per axis, m
+             */
+            gnss_sigma_m: number;
+            /**
+             * Heading Sigma Deg
+             * @description GNSS heading noise, 1-sigma, deg
+             */
+            heading_sigma_deg: number;
+            /**
+             * Lidar Rain Rate
+             * @description fraction of lidar rays returning from rain
+             */
+            lidar_rain_rate: number;
+        };
+        /** SensorsUpdate */
+        SensorsUpdate: {
+            /**
+             * Ais Loss
+             * @example 0.1
+             */
+            ais_loss?: number | null;
+            /**
+             * Ais Period S
+             * @example 5
+             */
+            ais_period_s?: number | null;
+            /**
+             * Ais Sigma M
+             * @example 3
+             */
+            ais_sigma_m?: number | null;
+            /**
+             * Gnss Sigma M
+             * @example 0.02
+             */
+            gnss_sigma_m?: number | null;
+            /**
+             * Heading Sigma Deg
+             * @example 0.1
+             */
+            heading_sigma_deg?: number | null;
+            /**
+             * Lidar Rain Rate
+             * @example 0.02
+             */
+            lidar_rain_rate?: number | null;
+        };
         /** SimReset */
         SimReset: {
             /**
@@ -1651,6 +1917,11 @@ export interface components {
              * @enum {string}
              */
             mode: "auto" | "safe" | "idle";
+            /**
+             * @description null when the navigation comes from a source without an observer
+             * @default null
+             */
+            nav_quality?: components["schemas"]["NavQualityPublic"] | null;
             pose: components["schemas"]["PosePublic"];
             /**
              * Stale
@@ -2002,6 +2273,8 @@ export interface components {
              * @enum {string}
              */
             mode: "auto" | "safe" | "idle";
+            /** @description null when the navigation comes from a source without an observer */
+            nav_quality?: components["schemas"]["NavQualityPublic"] | null;
             pose: components["schemas"]["PosePublic"];
             /**
              * Stale
@@ -2877,6 +3150,205 @@ export interface operations {
             };
         };
     };
+    list_faults_api_v1_sim_faults_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FaultPublic"][];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    add_fault_api_v1_sim_faults_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["FaultCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FaultPublic"];
+                };
+            };
+            /** @description The body is not JSON text in UTF-8 */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description No such vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description start_t is past: the simulator's clock is beyond it */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The body is over 1024 KiB */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description An unknown kind or a wrong field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    remove_fault_api_v1_sim_faults__fault_id__delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                fault_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description No such fault */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
     list_obstacles_api_v1_sim_obstacles_get: {
         parameters: {
             query?: never;
@@ -3135,6 +3607,122 @@ export interface operations {
                 };
             };
             /** @description The pose puts the hull on land */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    get_sensors_api_v1_sim_sensors_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SensorsPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The simulator did not answer: none runs (a real vessel), or it is down */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    set_sensors_api_v1_sim_sensors_put: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SensorsUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SensorsPublic"];
+                };
+            };
+            /** @description The body is not JSON text in UTF-8 */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The body is over 1024 KiB */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
             422: {
                 headers: {
                     [name: string]: unknown;
