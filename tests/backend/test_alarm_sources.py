@@ -75,8 +75,10 @@ def test_a_component_never_heard_is_an_alarm_once_the_backend_has_waited(watched
     clock.now += NEVER_HEARD_S + 0.1
     bus.beat("simulator")
     watch._look()
-    (alarm,) = alarms.live(V)
-    assert alarm.text == "The DP node has not been heard since the backend started."
+    assert sorted(alarm.text for alarm in alarms.live(V)) == [
+        "The DP node has not been heard since the backend started.",
+        "The navigation observer has not been heard since the backend started.",
+    ]
 
 
 def test_stale_navigation_is_an_alarm_and_one_left_by_the_last_run_is_rectified_by_current_navigation(watched):

@@ -84,7 +84,10 @@ def test_a_component_not_heard_yet_is_lost_only_after_lost_after_s(watch):
     bus.beat("simulator")
     clock.now += 0.1
     watch._look()
-    assert lost == [(V, "control", "The DP node has been silent for more than 2 s.")]
+    assert lost == [
+        (V, "observer", "The navigation observer has been silent for more than 2 s."),
+        (V, "control", "The DP node has been silent for more than 2 s."),
+    ]
 
 
 def test_navigation_is_stale_only_while_the_vessels_clock_runs(watch):
