@@ -88,6 +88,12 @@ duration plus TRANSIT_TIMEOUT_MARGIN_S."""
 TRANSIT_TIMEOUT_MARGIN_S = 120.0
 """Choice: slack over a transit trajectory's planned duration before the phase times out."""
 
+TRANSIT_RAMP_S = 10.0
+"""Choice: a transit that starts at its plan's start eases the plan's clock in over this much bus
+time (missions.ramp), and ends half of it later: twice the 5.1 s an azimuth takes to turn half a
+circle at its rate limit (35 deg/s, vessel/params.yaml), so the reference asks little while the
+thrusters come round from wherever the hold before left them."""
+
 REORIENT_YAW_RATE = math.radians(3.0)
 """Choice: mean yaw rate of a reorientation; its minimum-jerk peak is 1.875 times this, inside
 Paper E's 5 deg/s limit."""

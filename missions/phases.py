@@ -25,6 +25,7 @@ from missions import config
 from missions.guards import AtRest
 from missions.legs import Leg, LegKind, hull_in_water
 from missions.planning import DockingSession, Job, Planners, PlanWorker, TransitRequest
+from missions.ramp import ramped_in
 from planners.colav import ColavPlanner, ColavResult, Situation, TargetSituation, TargetTrack
 from planners.convex_set import ConvexSet
 from planners.types import PlanResult, PlanStatus, Trajectory
@@ -389,7 +390,9 @@ class Transit(Phase):
     directly again from where the vessel is along it: the time lost is added to the plan's offset, and
     to the phase's clock, as a pause is. The colav steps run on the planner worker (a mid-level solve
     takes tens to hundreds of milliseconds, seconds at worst), one at a time, each result taken one
-    control period after it was asked for (LOCKSTEP_LATENCY_S); with no traffic none runs at all."""
+    control period after it was asked for (LOCKSTEP_LATENCY_S); with no traffic none runs at all.
+    A transit from rest at its plan's start eases the plan's clock in (missions.ramp): the planning
+    model has no thruster dynamics, and the azimuths take seconds to come round."""
 
     def __init__(self, leg: Leg):
         super().__init__()
@@ -424,8 +427,11 @@ class Transit(Phase):
         return None
 
     def _enter(self, ctx: Context) -> None:
-        plan = self._plan = ctx.plans[self.leg.state]
-        self._offset = ctx.joins.get(self.leg.state, float(plan.t[0])) - ctx.now
+        plan, joined = ctx.plans[self.leg.state], ctx.joins.get(self.leg.state)
+        if joined is None:  # from rest at the plan's start: eased in, as the thrusters can follow
+            plan = ramped_in(plan, config.TRANSIT_RAMP_S)
+        self._plan = plan
+        self._offset = (float(plan.t[0]) if joined is None else joined) - ctx.now
         self.timeout_s = plan.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
         self._guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
         self.colav = self.job = self.asked = self.manoeuvre = None
