@@ -77,6 +77,15 @@ JOIN_AHEAD_M = 30.0
 NAV_LOST_AFTER_S = 1.0
 """Issue 7: navigation older than this is lost: the vessel holds and an event says so."""
 
+NAV_LATENCY_S = 0.3
+"""Choice: wall seconds navigation may come late at numeric time scales, so that it is lost only once
+older than NAV_LOST_AFTER_S of sim time and this much wall time (bus.ticks.sim_seconds_at_least, as
+control.config.REFERENCE_LATENCY_S does for references). Navigation is the observer's estimate
+(navigation/), a hop after the sensors: at x10 one second of sim time is 0.1 s of wall time, and with
+the vessel side, the API and the runner in one process on the loaded two-core machine a waypoint
+mission (tests/api) lost it and found it again 15-20 times in one transit. In lockstep ('max', where
+the runner waits for its instant's navigation) and at x1 and below the limit stays NAV_LOST_AFTER_S."""
+
 NAV_LOST_FAIL_S = 30.0
 """Choice: navigation lost for this long fails the mission (the vessel keeps holding)."""
 

@@ -60,6 +60,7 @@ class Context:
     now: float = 0.0
     nav: Nav | None = None
     lockstep: bool = False
+    nav_lost_after_s: float = config.NAV_LOST_AFTER_S  # sim s, at the clock's time scale (NAV_LATENCY_S)
     wind_ne: np.ndarray = field(default_factory=lambda: np.zeros(2))
     obstacle_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
     traffic: tuple[TargetTrack, ...] = ()  # other vessels, brought up to now
@@ -79,7 +80,7 @@ class Context:
 
     @property
     def nav_fresh(self) -> bool:
-        return self.nav is not None and self.now - self.nav.t <= config.NAV_LOST_AFTER_S
+        return self.nav is not None and self.now - self.nav.t <= self.nav_lost_after_s
 
 
 class Phase:

@@ -65,7 +65,7 @@ from bus.messages import (
     Wind,
 )
 from bus.session import Bus
-from bus.ticks import EPS_S, Participant
+from bus.ticks import EPS_S, Participant, sim_seconds_at_least
 from control.config import LOOP_PERIOD_S
 from control.wire import to_reference
 from maps.harbour import HarbourMap
@@ -129,6 +129,7 @@ class MissionRunner:
         self._metrics: dict[str, Metrics] = {}
         self._lock = threading.RLock()
         self._now = 0.0
+        self._nav_lost_after_s = config.NAV_LOST_AFTER_S  # at the clock's time scale (config.NAV_LATENCY_S)
         self._wind_ne = np.zeros(2)
         self._obstacles = MultiPolygon()  # the world's unmapped ones: ground truth, for the metrics only
         self._ais_lock = threading.Lock()
@@ -418,6 +419,9 @@ class MissionRunner:
             self.worker.wait_due(clock.t + LOOP_PERIOD_S, keepalive=self.lockstep.keepalive)
         with self._lock:
             self._now = clock.t
+            self._nav_lost_after_s = sim_seconds_at_least(
+                config.NAV_LOST_AFTER_S, config.NAV_LATENCY_S, clock.time_scale
+            )
             for vessel in self._vessels:
                 now = clock.t + LOOP_PERIOD_S
                 self._tick(vessel, now, lockstep, self._targets(vessel, clock.t, now))
@@ -442,7 +446,7 @@ class MissionRunner:
         if v.nav is not None:
             metrics.update(v.nav, v.actuators, self._obstacles)
         mission.ctx.lockstep, mission.ctx.wind_ne, mission.ctx.traffic = lockstep, self._wind_ne, traffic
-        mission.ctx.obstacle_points = v.perception.points
+        mission.ctx.obstacle_points, mission.ctx.nav_lost_after_s = v.perception.points, self._nav_lost_after_s
         try:
             setpoint = mission.tick(now, v.nav)
         except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold
