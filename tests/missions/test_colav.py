@@ -290,7 +290,10 @@ def test_giving_way_it_turns_to_starboard_and_passes_astern(give_way):
     crossing = np.flatnonzero(np.sign(y[1:]) != np.sign(y[:-1]))
     print(f"crossed its track {-x[crossing].max():.1f} m astern" if len(crossing) else "never crossed its track")
     assert len(crossing) and np.all(x[crossing] < 0.0)
-    turned = next(n for n in harness.navs if n.t >= added_t and abs(wrap_angle(n.psi - COURSE)) > d(3.0))
+    # The first turn once it acts: before, at rest at the start, DP's heading wanders +-3.2 deg while the
+    # azimuths chase forces of a few newtons, which is no manoeuvre.
+    acting_t = next(e.t for e in harness.events if e.message.startswith("Transit: avoiding collision"))
+    turned = next(n for n in harness.navs if n.t >= acting_t and abs(wrap_angle(n.psi - COURSE)) > d(3.0))
     assert wrap_angle(turned.psi - COURSE) > 0.0  # the first turn is to starboard
 
 
