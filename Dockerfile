@@ -6,8 +6,8 @@ COPY pyproject.toml requirements.lock README.md ./
 COPY vessel vessel
 COPY maps maps
 COPY sim sim
-COPY control control
 COPY navigation navigation
+COPY control control
 COPY planners planners
 COPY missions missions
 COPY bus bus

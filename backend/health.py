@@ -34,10 +34,15 @@ from bus.session import Bus
 
 log = logging.getLogger(__name__)
 
-WATCHED = ("simulator", "control")
+WATCHED = ("simulator", "observer", "control")
 """The vessel-side components a mission cannot run without (the runner and planners live here)."""
 
-NAMES = {"simulator": "the simulator", "control": "the DP node", "runner": "the mission runner"}
+NAMES = {
+    "simulator": "the simulator",
+    "observer": "the navigation observer",
+    "control": "the DP node",
+    "runner": "the mission runner",
+}
 
 
 @dataclass(frozen=True)

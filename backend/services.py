@@ -23,7 +23,7 @@ from backend.archive import MissionArchive
 from backend.broadcast import Broadcaster
 from backend.core.config import HEALTH_PUBLISH_S, PLAN_MAX_WAITING, PLAN_WORKERS, SAFE_MODE_ACK_S, Settings
 from backend.db import Database, database_url, now
-from backend.health import HealthWatch
+from backend.health import WATCHED, HealthWatch
 from backend.plan_pool import PlanPool
 from backend.telemetry import Telemetry
 from backend.view3d import View3D
@@ -151,7 +151,7 @@ class Services:
             "runner": ComponentPublic(alive=alive, age_s=0.0),
             "planners": ComponentPublic(alive=alive, age_s=0.0, detail=f"{self.plans.asked} API plans asked"),
         }
-        for name in ("simulator", "control"):
+        for name in WATCHED:
             healths = [self.health.component(v, name) for v in self.settings.vessels]
             ages = [h.age_s for h in healths if h.age_s is not None]
             worst[name] = ComponentPublic(
@@ -168,7 +168,7 @@ class Services:
             vessel=vessel,
             nav_age_s=age,
             nav_stale=self.health.nav_stale(vessel),
-            components={n: self._component(vessel, n) for n in ("simulator", "control")},
+            components={n: self._component(vessel, n) for n in WATCHED},
         )
 
     def _component(self, vessel: str, name: str) -> ComponentPublic:

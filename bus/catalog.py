@@ -11,7 +11,9 @@ from bus.messages import (
     Clock,
     ClockAck,
     Event,
+    GnssFix,
     Heartbeat,
+    ImuSample,
     LidarScan,
     ManualCommand,
     Message,
@@ -29,6 +31,8 @@ from bus.messages import (
 
 _VESSEL_LEAVES: dict[str, type[Message]] = {
     "nav": Nav,
+    "sensors/gnss": GnssFix,
+    "sensors/imu": ImuSample,
     "actuators/cmd": ActuatorCmd,
     "actuators/state": ActuatorState,
     "reference": Reference,
@@ -42,7 +46,7 @@ _VESSEL_LEAVES: dict[str, type[Message]] = {
     "lidar/obstacles": PerceivedPoints,
     "sensors/ais": AisSentences,
     "tracks": Tracks,
-    **{f"heartbeat/{c}": Heartbeat for c in ("simulator", "control", "runner", "planners")},
+    **{f"heartbeat/{c}": Heartbeat for c in ("simulator", "observer", "control", "runner", "planners")},
 }
 _WORLD_KEYS: dict[str, type[Message]] = {
     keys.CLOCK: Clock,

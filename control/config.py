@@ -95,9 +95,11 @@ NAV_JUMP_M = 5.0
 is not motion but a new start, a simulator reset or a receiver's recovery: a hold begins afresh
 there, with the integral cleared, instead of dragging the vessel back to where it was."""
 
-INPUT_WAIT_S = 0.2
+INPUT_WAIT_S = 1.0
 """Choice: at time scale 'max', wall seconds a tick waits for its instant's navigation (and, while a
-reference streams, its sample) before going on with what it has."""
+reference streams, its sample) before going on with what it has; as long as the mission runner's
+wait for its navigation (missions.runner.NAV_WAIT_S), since navigation comes through the observer, a
+hop more than the simulator's own (0.2 s was too short under load: docs/tuning.md)."""
 
 FORCE_EPS_N = 1e-3
 """Choice: a thruster asked for less than this has no direction to point in, so it keeps its azimuth

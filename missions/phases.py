@@ -25,6 +25,7 @@ from missions import config
 from missions.guards import AtRest
 from missions.legs import Leg, LegKind, hull_in_water
 from missions.planning import DockingSession, Job, Planners, PlanWorker, TransitRequest
+from missions.ramp import ramped_in
 from planners.colav import ColavPlanner, ColavResult, Situation, TargetSituation, TargetTrack
 from planners.convex_set import ConvexSet
 from planners.types import PlanResult, PlanStatus, Trajectory
@@ -59,6 +60,7 @@ class Context:
     now: float = 0.0
     nav: Nav | None = None
     lockstep: bool = False
+    nav_lost_after_s: float = config.NAV_LOST_AFTER_S  # sim s, at the clock's time scale (NAV_LATENCY_S)
     wind_ne: np.ndarray = field(default_factory=lambda: np.zeros(2))
     obstacle_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
     traffic: tuple[TargetTrack, ...] = ()  # other vessels, brought up to now
@@ -78,7 +80,7 @@ class Context:
 
     @property
     def nav_fresh(self) -> bool:
-        return self.nav is not None and self.now - self.nav.t <= config.NAV_LOST_AFTER_S
+        return self.nav is not None and self.now - self.nav.t <= self.nav_lost_after_s
 
 
 class Phase:
@@ -389,7 +391,9 @@ class Transit(Phase):
     directly again from where the vessel is along it: the time lost is added to the plan's offset, and
     to the phase's clock, as a pause is. The colav steps run on the planner worker (a mid-level solve
     takes tens to hundreds of milliseconds, seconds at worst), one at a time, each result taken one
-    control period after it was asked for (LOCKSTEP_LATENCY_S); with no traffic none runs at all."""
+    control period after it was asked for (LOCKSTEP_LATENCY_S); with no traffic none runs at all.
+    A transit from rest at its plan's start eases the plan's clock in (missions.ramp): the planning
+    model has no thruster dynamics, and the azimuths take seconds to come round."""
 
     def __init__(self, leg: Leg):
         super().__init__()
@@ -424,8 +428,11 @@ class Transit(Phase):
         return None
 
     def _enter(self, ctx: Context) -> None:
-        plan = self._plan = ctx.plans[self.leg.state]
-        self._offset = ctx.joins.get(self.leg.state, float(plan.t[0])) - ctx.now
+        plan, joined = ctx.plans[self.leg.state], ctx.joins.get(self.leg.state)
+        if joined is None:  # from rest at the plan's start: eased in, as the thrusters can follow
+            plan = ramped_in(plan, config.TRANSIT_RAMP_S)
+        self._plan = plan
+        self._offset = (float(plan.t[0]) if joined is None else joined) - ctx.now
         self.timeout_s = plan.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
         self._guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
         self.colav = self.job = self.asked = self.manoeuvre = None

@@ -65,7 +65,7 @@ from bus.messages import (
     Wind,
 )
 from bus.session import Bus
-from bus.ticks import EPS_S, Participant
+from bus.ticks import EPS_S, Participant, sim_seconds_at_least
 from control.config import LOOP_PERIOD_S
 from control.wire import to_reference
 from maps.harbour import HarbourMap
@@ -111,9 +111,10 @@ class _Vessel:
 
 
 def _heard(v: _Vessel, t: float) -> bool:
-    """In lockstep the simulator publishes navigation before the clock and the lidar just after it, on
-    other subscribers' threads here: both of instant t are in (a lidar silent since before the last
-    instant is not waited for)."""
+    """In lockstep the observer publishes the navigation of instant t from the sensors the simulator
+    publishes before the clock, and the simulator the lidar just after it, on other subscribers'
+    threads here: both of instant t are in (a lidar silent since before the last instant is not
+    waited for)."""
     return v.heard_t >= t - EPS_S and (v.scan_t >= t - EPS_S or v.scan_t < t - LOOP_PERIOD_S - EPS_S)
 
 
@@ -128,6 +129,7 @@ class MissionRunner:
         self._metrics: dict[str, Metrics] = {}
         self._lock = threading.RLock()
         self._now = 0.0
+        self._nav_lost_after_s = config.NAV_LOST_AFTER_S  # at the clock's time scale (config.NAV_LATENCY_S)
         self._wind_ne = np.zeros(2)
         self._obstacles = MultiPolygon()  # the world's unmapped ones: ground truth, for the metrics only
         self._ais_lock = threading.Lock()
@@ -230,6 +232,9 @@ class MissionRunner:
             if refusal is None:
                 v.mission = mission
                 self._publish_mode(mission.vessel, "auto", f"Mission {mission.id} started.")
+                # In the lockstep from the next instant on, not from the first tick's ack: else the clock
+                # runs on meanwhile and the first ticks act on the navigation of later instants.
+                self.lockstep.ack(self._now)
             return refusal
 
     def abort(self, mission_id: str) -> Refusal | None:
@@ -414,6 +419,9 @@ class MissionRunner:
             self.worker.wait_due(clock.t + LOOP_PERIOD_S, keepalive=self.lockstep.keepalive)
         with self._lock:
             self._now = clock.t
+            self._nav_lost_after_s = sim_seconds_at_least(
+                config.NAV_LOST_AFTER_S, config.NAV_LATENCY_S, clock.time_scale
+            )
             for vessel in self._vessels:
                 now = clock.t + LOOP_PERIOD_S
                 self._tick(vessel, now, lockstep, self._targets(vessel, clock.t, now))
@@ -438,7 +446,7 @@ class MissionRunner:
         if v.nav is not None:
             metrics.update(v.nav, v.actuators, self._obstacles)
         mission.ctx.lockstep, mission.ctx.wind_ne, mission.ctx.traffic = lockstep, self._wind_ne, traffic
-        mission.ctx.obstacle_points = v.perception.points
+        mission.ctx.obstacle_points, mission.ctx.nav_lost_after_s = v.perception.points, self._nav_lost_after_s
         try:
             setpoint = mission.tick(now, v.nav)
         except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from sim.ais import AisConfig
@@ -11,7 +12,11 @@ STEP_S = 0.05
 """Choice: fixed RK4 step. Halving it changes a 60 s trajectory by < 1e-4 relative (tests/sim)."""
 
 OUTPUT_PERIOD_S = 0.1
-"""Choice: nav, actuator state and clock at 10 Hz sim time (CONTRACT.md asks >= 10 Hz)."""
+"""Choice: sensors, actuator state and clock at 10 Hz sim time (CONTRACT.md asks >= 10 Hz). It is
+the GNSS compass's rate too: the Vector VS330 (Paper H Table I) gives position and heading at 10 Hz
+as standard (20 Hz is an option Hemisphere sells), and 10 Hz is the rate at which milliAmpere's
+measurements reached its DP controller in Paper E's trials (Paper E §4). The IMU reports at the same
+rate, each sample the mean over its period, as a faster IMU averaged down would."""
 
 WIND_PERIOD_S = 1.0
 """Choice: the world's wind is published once a second."""
@@ -22,6 +27,13 @@ GUST_TIME_CONSTANT_S = 4.0
 LOCKSTEP_TIMEOUT_S = 5.0
 """Choice: at time scale 'max', a participant that has not acted within this much wall time is
 dropped from the lockstep (with a warning) so a crashed controller cannot freeze the world."""
+
+COMMAND_WAIT_S = 2.0
+"""Choice: at time scale 'max', wall seconds the clock waits at an instant for the command of a
+controller that commanded the instant before (bus.ticks' participants ack an instant after they have
+published for it, but a command reaches the simulator on another bus thread than the ack): longer
+than the latest seen under load (docs/tuning.md); a controller that died costs this wait once, as its
+last command is then older than one period."""
 
 COMMAND_TIMEOUT_S = 0.5
 """Choice: the thrusters stop (force 0, azimuth held) once no valid actuator command has arrived for
@@ -68,13 +80,30 @@ manoeuvre, where a scale near zero would freeze the world (1e-308 was accepted b
 
 
 @dataclass(frozen=True)
-class GnssNoise:
-    """Choice: navigation noise, standard deviations. Zero by default (a perfect RTK fix); the
-    milliAmpere's dual-antenna RTK GNSS is good to about 0.02 m and 0.1 deg."""
+class SensorSettings:
+    """The error levels of the simulated sensors, standard deviations of white noise (radians
+    inside; PUT /sim/sensors sets the GNSS levels at run time, with the AIS levels of
+    sim.ais.AisConfig and the lidar's rain of sim.lidar.LidarConfig). The defaults are the realistic
+    ones `make run` uses; IDEAL_SENSORS below is for tests that need perfect data."""
 
-    position_m: float = 0.0
-    heading_rad: float = 0.0
-    velocity_m_s: float = 0.0
+    gnss_sigma_m: float = 0.02
+    """Choice: per horizontal axis, the order of a dual-antenna RTK fix (issue 18, for the VS330's
+    RTK mode: centimetres). White: a real RTK error also wanders slowly, which the jumps and the
+    degraded-GNSS fault (sim.faults) stand for."""
+    heading_sigma_rad: float = math.radians(0.1)
+    """Choice: 0.1 deg, the order of a dual-antenna GNSS compass on milliAmpere's baseline (issue 18)."""
+    accel_sigma: float = 0.03
+    """Choice: m/s2 per 10 Hz IMU sample, for a MEMS accelerometer on a small hull: well above a
+    MEMS sensor's own noise (about 1e-3 m/s2 at this rate) to stand for engine vibration and the
+    gravity that roll and pitch leak into the horizontal axes. The thesis names no IMU."""
+    gyro_sigma: float = math.radians(0.05)
+    """Choice: rad/s per 10 Hz sample, a MEMS rate gyro (the VS330 has one to bridge GNSS outages)."""
+
+
+IDEAL_SENSORS = SensorSettings(gnss_sigma_m=0.0, heading_sigma_rad=0.0, accel_sigma=0.0, gyro_sigma=0.0)
+"""Perfect vessel sensors, for tests that need ideal data and say so: the observer then reproduces the
+true state (its yaw rate is the mean over the last sample period). AIS and the lidar have levels of
+their own (SimConfig.ais, sim.ais.AisConfig; SimConfig.lidar, sim.lidar.LidarConfig)."""
 
 
 @dataclass(frozen=True)
@@ -84,8 +113,11 @@ class SimConfig:
     seed: int = 0
     lidar: LidarConfig | None = None
     """Scan and publish lidar with the other outputs when set: 10 Hz, the Velodyne VLP-16's rate
-    (Paper G Table 1). A scan costs about a millisecond, so runs that need none leave it off."""
-    gnss_noise: GnssNoise = field(default_factory=GnssNoise)
+    (Paper G Table 1). A scan costs about a millisecond, so runs that need none leave it off. Its rain
+    (`spurious_probability`) is set at run time by PUT /sim/sensors too, as `lidar_rain_rate`."""
+    sensors: SensorSettings = field(default_factory=SensorSettings)
+    """The levels at the start (PUT /sim/sensors changes them while it runs)."""
     ais: AisConfig | None = field(default_factory=AisConfig)
     """The targets' AIS as each vessel's receiver hears it (sim.ais); sent only by a simulator that
-    knows its map's origin. None: no AIS at all (the ferry then knows of no other vessel)."""
+    knows its map's origin. None: no AIS at all (the ferry then knows of no other vessel). Its levels
+    are set at run time by PUT /sim/sensors too."""

@@ -1,8 +1,10 @@
-"""The world as a vessel would present it: it listens for actuator commands and publishes
-navigation, actuator state and the clock on the bus, exactly as the real milliAmpere would.
+"""The world as a vessel would present it: it listens for actuator commands and publishes raw
+sensor messages (GNSS compass, IMU: sim.sensors, under the faults injected: sim.faults), actuator
+state and the clock on the bus, exactly as the real milliAmpere would. The navigation estimate is
+not the simulator's: the vessel side's observer (navigation/) makes it from the sensors.
 
-One thread owns all state: it paces the clock, answers control requests (time scale, wind, reset)
-between steps, applies the latest valid command per vessel (zero-order hold, as the thrusters
+One thread owns all state: it paces the clock, answers control requests (time scale, wind, reset,
+sensor levels, faults) between steps, applies the latest valid command per vessel (zero-order hold, as the thrusters
 do) and integrates every vessel one fixed RK4 step. Other threads only hand it messages, so a run
 is deterministic for a seed.
 
@@ -20,7 +22,7 @@ import queue
 import threading
 import time
 from concurrent.futures import Future
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 
 import numpy as np
@@ -31,6 +33,7 @@ from bus.heartbeat import Heartbeats
 from bus.messages import (
     ActuatorCmd,
     ActuatorState,
+    AddFault,
     AddObstacle,
     AddTarget,
     AisSentences,
@@ -39,11 +42,15 @@ from bus.messages import (
     EventLevel,
     GetClock,
     LidarScan,
+    Nav,
     Obstacle,
     Obstacles,
+    RemoveFault,
     RemoveObstacle,
     RemoveTarget,
     ResetVessel,
+    SensorLevels,
+    SetSensors,
     SetTimeScale,
     SetWind,
     SimReply,
@@ -58,20 +65,23 @@ from bus.session import Bus
 from bus.ticks import EPS_S, sim_seconds_at_least
 from maps.geodesy import Origin
 from sim import unmapped
-from sim.ais import AisTransmitters
+from sim.ais import AisConfig, AisTransmitters
 from sim.clock import Lockstep, Pacer
 from sim.config import (
     COMMAND_LATENCY_S,
     COMMAND_TIMEOUT_S,
     COMMAND_TIMEOUT_TICKS,
+    COMMAND_WAIT_S,
     LIDAR_MAX_WALL_RATE_HZ,
     MAX_TIME_SCALE,
     WIND_PERIOD_S,
+    SensorSettings,
     SimConfig,
 )
-from sim.lidar import Lidar
-from sim.navigation import measure
+from sim.faults import FaultError, Faults
+from sim.lidar import Lidar, LidarConfig
 from sim.plant import Plant, SimState, ThrusterCmd
+from sim.sensors import gnss, imu, truth
 from sim.traffic import Target, advance, segments
 from sim.wind import WindField, WindSettings
 from vessel.footprint import footprint_ned
@@ -99,6 +109,8 @@ class Received:
     """A valid command and when it arrived, on both clocks its age is counted on."""
 
     cmd: ThrusterCmd
+    stamp: float
+    """the instant the sender commanded (ActuatorCmd.t)"""
     t: float
     """sim time"""
     wall: float
@@ -112,6 +124,11 @@ class SimVessel:
     """The last valid command; none at the start and after a reset: zero thrust, nothing to time out."""
     stopped: bool = False
     """The command timed out and the thrusters were stopped (and that said), until a command arrives."""
+    sampled: SimState | None = None
+    """The state at the last sensor output, where the IMU's next sample begins (None: none yet)."""
+    sampled_t: float = 0.0
+    restart: bool = True
+    """The next GNSS output is the receiver's first in this world (at the start, after a reset)."""
 
     @property
     def cmd(self) -> ThrusterCmd:
@@ -143,18 +160,26 @@ class Simulator:
         self.pacer = Pacer(time_scale)
         self.lockstep = Lockstep()
         # Independent streams, so adding noise to navigation does not change the gusts.
-        wind_rng, self._nav_rng, self._lidar_rng, ais_rng = (
-            np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(4)
+        wind_rng, self._nav_rng, self._lidar_rng, ais_rng, self._fault_rng = (
+            np.random.default_rng(s) for s in np.random.SeedSequence(config.seed).spawn(5)
         )
+        self.sensors: SensorSettings = config.sensors
+        """The sensor levels now (PUT /sim/sensors); replaced whole, so a reader on another thread
+        sees one consistent set."""
+        self.faults = Faults()
         self.obstacles = obstacles
         self.unmapped: dict[str, Obstacle] = {}
         self._unmapped_edges = unmapped.edges([])
         self._obstacles_heard = False  # so the world hears once that the last obstacle has gone
         self._obstacle_ids = itertools.count(1)  # names the ones added without an id
-        self.lidar = Lidar(config.lidar) if config.lidar is not None else None
+        self.lidar_levels: LidarConfig = config.lidar or LidarConfig()
+        """The lidar's levels now (PUT /sim/sensors sets its rain), held even where no lidar scans."""
+        self.lidar = Lidar(self.lidar_levels) if config.lidar is not None else None
         self.wind = WindField(wind, wind_rng)
         self.wind_ne = np.zeros(2)
         self.traffic: dict[str, Target] = {}
+        self.ais_levels: AisConfig = config.ais or AisConfig()
+        """The AIS levels now (PUT /sim/sensors), held even where no AIS is sent."""
         self.ais = (
             AisTransmitters(config.ais, origin, ais_rng) if config.ais is not None and origin is not None else None
         )
@@ -167,6 +192,7 @@ class Simulator:
         self._requests: queue.SimpleQueue[tuple[SimRequest, Future]] = queue.SimpleQueue()
         self._thread: threading.Thread | None = None
         self._stop = threading.Event()
+        self._commanded = threading.Condition()
         self._heartbeats: list[Heartbeats] = []
         self._events = {vid: EventLog(bus, vid, SOURCE) for vid in self.vessels} if bus is not None else {}
         if bus is not None:
@@ -179,14 +205,17 @@ class Simulator:
 
     def _on_command(self, key: str, cmd: ActuatorCmd) -> None:
         # Aged from its arrival, not its stamp: a driver cannot trust the sender's clock.
-        self.vessels[keys.vessel_of(key)].received = Received(
-            ThrusterCmd(
-                force=tuple(th.force for th in cmd.thrusters),  # pyright: ignore[reportArgumentType]  # ActuatorCmd has two
-                azimuth=tuple(th.azimuth for th in cmd.thrusters),  # pyright: ignore[reportArgumentType]
-            ),
-            t=self.t,
-            wall=time.monotonic(),
-        )
+        with self._commanded:
+            self.vessels[keys.vessel_of(key)].received = Received(
+                ThrusterCmd(
+                    force=tuple(th.force for th in cmd.thrusters),  # pyright: ignore[reportArgumentType]  # ActuatorCmd has two
+                    azimuth=tuple(th.azimuth for th in cmd.thrusters),  # pyright: ignore[reportArgumentType]
+                ),
+                stamp=cmd.t,
+                t=self.t,
+                wall=time.monotonic(),
+            )
+            self._commanded.notify_all()
 
     def submit(self, request: SimRequest) -> SimReply:
         """Carry out a control request between two steps and return its reply (thread-safe)."""
@@ -238,12 +267,24 @@ class Simulator:
         for _ in range(round(duration_s / self.config.step_s)):
             self.step()
 
+    @property
+    def output_due(self) -> bool:
+        """The next step() publishes the outputs of instant t first."""
+        return self._steps % self._output_every == 0
+
+    def truth(self, vessel: str) -> Nav:
+        """The vessel's true state now, as a navigation message (tests and benchmarks; no sensor gives it)."""
+        return truth(self.t, self.vessels[vessel].state)
+
     def step(self) -> None:
         """Publish the outputs due at t, let lockstep participants act, then integrate to t + dt."""
-        if self._steps % self._output_every == 0:
+        output = self.output_due
+        if output:
             self._publish_outputs()
         if self.pacer.time_scale == "max" and self.bus is not None:
             self.lockstep.wait(self.t, self._service)
+            if output and self.lockstep.participants:
+                self._await_commands()
         dt = self.config.step_s
         self.wind_ne = self.wind.step(dt)
         for vid, vessel in self.vessels.items():
@@ -251,6 +292,22 @@ class Simulator:
         self.traffic = {tid: advance(target, dt) for tid, target in self.traffic.items()}
         self._steps += 1
         self.t = self._steps * dt
+
+    def _await_commands(self) -> None:
+        """In lockstep, once the participants have acted on this instant: the command of each vessel
+        whose controller commanded the instant before (so it streams, as the DP node does), for at
+        most COMMAND_WAIT_S, so that it acts from its own instant whichever bus thread came first."""
+        last_output = self.t - self.config.output_period_s - EPS_S
+        deadline = time.monotonic() + COMMAND_WAIT_S
+
+        def behind() -> bool:
+            return any(
+                (r := v.received) is not None and last_output <= r.stamp < self.t - EPS_S for v in self.vessels.values()
+            )
+
+        with self._commanded:
+            while behind() and (left := deadline - time.monotonic()) > 0.0:
+                self._commanded.wait(left)
 
     def _thrusters(self, vid: str, vessel: SimVessel) -> ThrusterCmd:
         """What the thrusters do this step: the held command, or no force once it has timed out."""
@@ -295,8 +352,9 @@ class Simulator:
             if vessel is None:
                 return self._reply(f"Unknown vessel {request.vessel!r}; known: {', '.join(self.vessels)}.")
             vessel.state = SimState(eta=np.array([request.north, request.east, request.psi]))
-            vessel.received = None
-            self._publish_nav(request.vessel)  # now, not at the next output step: the backend awaits it
+            vessel.received, vessel.restart = None, True
+            vessel.sampled, vessel.sampled_t = vessel.state, self.t  # at rest here: the IMU's next sample starts now
+            self._publish_gnss(request.vessel)  # now, not at the next output step: the backend awaits it
         elif isinstance(request, AddTarget):
             if request.id in self.traffic or request.id in self.vessels:
                 return self._reply(f"A vessel named '{request.id}' is already in the world; choose another id.")
@@ -317,6 +375,22 @@ class Simulator:
         elif isinstance(request, RemoveTarget):
             if self.traffic.pop(request.id, None) is None:
                 return self._reply(f"No target vessel '{request.id}'; GET /api/v1/sim/traffic lists them.")
+        elif isinstance(request, SetSensors):
+            self._set_sensors(request)
+        elif isinstance(request, AddFault):
+            if request.vessel not in self.vessels:
+                return self._reply(f"Unknown vessel {request.vessel!r}; known: {', '.join(self.vessels)}.")
+            try:
+                injected = self.faults.add(
+                    request.vessel, request.kind, request.params, request.start_t, request.duration_s, self.t
+                )
+            except FaultError as error:
+                return self._reply(str(error))
+            log.info("%s: fault %s (%s) from %.1f s", request.vessel, injected.id, request.kind, injected.start_t)
+            return self._reply(fault_id=injected.id)
+        elif isinstance(request, RemoveFault):
+            if not self.faults.remove(request.id):
+                return self._reply(f"No fault '{request.id}'; GET /api/v1/sim/faults lists them.")
         elif isinstance(request, AddObstacle):
             return self._add_obstacle(request)
         elif isinstance(request, RemoveObstacle):
@@ -343,7 +417,21 @@ class Simulator:
         self._unmapped_edges = unmapped.edges(o.polygon for o in self.unmapped.values())
         self._publish_obstacles()
 
-    def _reply(self, error: str | None = None) -> SimReply:
+    def _set_sensors(self, request: SetSensors) -> None:
+        """PUT /sim/sensors: the GNSS levels to the sensors, the AIS ones to the transmitters, the rain
+        to the lidar (its spurious_probability); each replaced whole, the others keeping theirs."""
+        levels = request.model_dump(exclude={"op"}, exclude_none=True)
+        ais = {name: levels.pop(f"ais_{name}") for name in ("period_s", "sigma_m", "loss") if f"ais_{name}" in levels}
+        rain = {"spurious_probability": levels.pop("lidar_rain_rate")} if "lidar_rain_rate" in levels else {}
+        self.sensors = replace(self.sensors, **levels)
+        self.ais_levels = replace(self.ais_levels, **ais)
+        self.lidar_levels = replace(self.lidar_levels, **rain)
+        if self.ais is not None:
+            self.ais.config = self.ais_levels
+        if self.lidar is not None:
+            self.lidar.config = self.lidar_levels
+
+    def _reply(self, error: str | None = None, fault_id: str | None = None) -> SimReply:
         return SimReply(
             ok=error is None,
             error=error,
@@ -351,10 +439,24 @@ class Simulator:
             wind=self.wind_message(),
             vessels=tuple(self.vessels),
             traffic=self.traffic_message(),
+            sensors=self.sensor_levels(),
+            faults=self.faults.infos(self.t),
+            fault_id=fault_id,
             obstacles=self.obstacles_message(),
         )
 
     # ---- outputs
+
+    def sensor_levels(self) -> SensorLevels:
+        s, ais = self.sensors, self.ais_levels
+        return SensorLevels(
+            gnss_sigma_m=s.gnss_sigma_m,
+            heading_sigma_rad=s.heading_sigma_rad,
+            ais_period_s=ais.period_s,
+            ais_sigma_m=ais.sigma_m,
+            ais_loss=ais.loss,
+            lidar_rain_rate=self.lidar_levels.spurious_probability,
+        )
 
     def clock(self) -> Clock:
         return Clock(t=self.t, time_scale=self.pacer.time_scale, running=self.running)
@@ -417,18 +519,35 @@ class Simulator:
             self.bus.publish(keys.OBSTACLES, self.obstacles_message())
             self._obstacles_heard = bool(self.unmapped)
 
-    def _publish_nav(self, vessel: str) -> None:
-        if self.bus is not None:
-            self.bus.publish(
-                keys.nav(vessel), measure(self.t, self.vessels[vessel].state, self.config.gnss_noise, self._nav_rng)
-            )
+    def _publish_gnss(self, vessel: str) -> None:
+        """The GNSS compass's output now, as the vessel's faults leave it."""
+        if self.bus is None:
+            return
+        v = self.vessels[vessel]
+        fix = gnss(self.t, v.state, self.sensors, self._nav_rng, restart=v.restart)
+        for fault in self.faults.active(vessel, self.t):
+            fix = fault.gnss(fix, self._fault_rng)
+        v.restart = False
+        self.bus.publish(keys.sensors_gnss(vessel), fix)
+
+    def _publish_imu(self, vessel: str) -> None:
+        """The IMU's sample over the output period that ends now (none at a vessel's first output)."""
+        assert self.bus is not None
+        v = self.vessels[vessel]
+        if v.sampled is not None and self.t > v.sampled_t + EPS_S:
+            sample = imu(self.t, v.state, v.sampled, self.t - v.sampled_t, self.sensors, self._nav_rng)
+            for fault in self.faults.active(vessel, self.t):
+                sample = fault.imu(sample)
+            self.bus.publish(keys.sensors_imu(vessel), sample)
+        v.sampled, v.sampled_t = v.state, self.t
 
     def _publish_outputs(self) -> None:
         if self.bus is None:
             return
         for vid, vessel in self.vessels.items():
             state = vessel.state
-            self._publish_nav(vid)
+            self._publish_gnss(vid)
+            self._publish_imu(vid)
             self.bus.publish(
                 keys.actuators_state(vid),
                 ActuatorState(

@@ -10,6 +10,7 @@ from pydantic import AwareDatetime, BaseModel, ConfigDict, Field, field_validato
 
 from backend.core.config import MAX_COORDINATE_M
 from sim.config import MAX_TIME_SCALE, MIN_TIME_SCALE
+from sim.faults import KINDS as FAULT_KINDS
 
 
 class Schema(BaseModel):
@@ -89,6 +90,19 @@ class MissionRef(Schema):
     state: str
 
 
+class NavQualityPublic(Schema):
+    """How good the navigation estimate is (the observer's covariance, and what the GNSS does for it)."""
+
+    position_std_m: float = Field(description="1-sigma along the worse horizontal axis, m")
+    heading_std_deg: float = Field(description="1-sigma, deg")
+    speed_std: float = Field(description="1-sigma along the worse horizontal axis, m/s")
+    position_aiding: Literal["gnss", "rejected", "lost"] = Field(
+        description="the last GNSS position: used, rejected as a jump, or none valid (coasting on the IMU)"
+    )
+    heading_aiding: Literal["gnss", "rejected", "lost"] = Field(description="the same for the GNSS heading")
+    valid: bool = Field(description="false: no estimate good enough to steer by")
+
+
 class VesselState(Schema):
     t: float
     pose: PosePublic
@@ -97,6 +111,9 @@ class VesselState(Schema):
     mode: Literal["auto", "safe", "idle"]
     mission: MissionRef | None
     wind: WindPublic | None
+    nav_quality: NavQualityPublic | None = Field(
+        default=None, description="null when the navigation comes from a source without an observer"
+    )
     age_s: float | None = Field(
         default=None, description="wall seconds since the navigation this state shows arrived (as the backend answers)"
     )
@@ -128,8 +145,8 @@ class Health(Schema):
     )
     components: dict[str, ComponentPublic] = Field(
         default_factory=dict,
-        description="simulator, control (the DP node), runner and planners, each at its worst over the "
-        "vessels; empty before the server has started",
+        description="simulator, observer (the navigation observer), control (the DP node), runner and planners, "
+        "each at its worst over the vessels; empty before the server has started",
     )
     vessels: list[VesselHealth] = Field(default_factory=list, description="per vessel: navigation and components")
     planners_ready: bool = Field(
@@ -137,10 +154,68 @@ class Health(Schema):
     )
 
 
+class SensorsPublic(Schema):
+    """The simulated sensors' error levels (PUT: any subset; the rest keep theirs)."""
+
+    gnss_sigma_m: float = Field(ge=0.0, le=100.0, description="GNSS position noise, 1-sigma per axis, m")
+    heading_sigma_deg: float = Field(ge=0.0, le=20.0, description="GNSS heading noise, 1-sigma, deg")
+    ais_period_s: float = Field(gt=0.0, le=600.0, description="s between a target's AIS reports")
+    ais_sigma_m: float = Field(ge=0.0, le=1000.0, description="AIS position noise, 1-sigma per axis, m")
+    ais_loss: float = Field(ge=0.0, le=1.0, description="fraction of AIS reports lost")
+    lidar_rain_rate: float = Field(ge=0.0, le=1.0, description="fraction of lidar rays returning from rain")
+
+
 class ClockPublic(Schema):
     t: float = Field(description="sim time, s")
     time_scale: float | Literal["max"]
     running: bool
+    sensors: SensorsPublic | None = Field(default=None, description="the simulated sensors' levels now")
+
+
+class SensorsUpdate(Schema):
+    gnss_sigma_m: Number | None = Field(default=None, ge=0.0, le=100.0, examples=[0.02])
+    heading_sigma_deg: Number | None = Field(default=None, ge=0.0, le=20.0, examples=[0.1])
+    ais_period_s: Number | None = Field(default=None, gt=0.0, le=600.0, examples=[5.0])
+    ais_sigma_m: Number | None = Field(default=None, ge=0.0, le=1000.0, examples=[3.0])
+    ais_loss: Number | None = Field(default=None, ge=0.0, le=1.0, examples=[0.1])
+    lidar_rain_rate: Number | None = Field(default=None, ge=0.0, le=1.0, examples=[0.02])
+
+
+def _fault_shape(kind: str) -> dict[str, Any]:
+    """FaultCreate of one kind: its own fields (sim.faults) beside the common ones, and no others."""
+    own = FAULT_KINDS[kind].model_json_schema()
+    common = {name: {} for name in ("vessel", "start_t", "duration_s")}  # their own schemas are FaultCreate's
+    return {
+        "required": ["kind", *own.get("required", [])],
+        "properties": {**common, "kind": {"const": kind}, **own.get("properties", {})},
+        "additionalProperties": False,
+    }
+
+
+class FaultCreate(BaseModel):
+    """A fault to inject: the kind's own fields (numbers) beside these, e.g. `"north_m": 3` for
+    `gnss_jump`. Kinds: gnss_loss, gnss_degraded {sigma_m}, gnss_jump {north_m, east_m},
+    heading_loss, nav_dropout."""
+
+    model_config = ConfigDict(
+        extra="allow", allow_inf_nan=False, json_schema_extra={"oneOf": [_fault_shape(k) for k in FAULT_KINDS]}
+    )
+    vessel: str = Field(examples=["milliampere"])
+    kind: str = Field(max_length=64, examples=["gnss_jump"])
+    start_t: Number | None = Field(default=None, ge=0.0, description="sim time it starts, s (default: now)")
+    duration_s: Number | None = Field(default=None, gt=0.0, description="s it lasts (default: until deleted)")
+
+
+class FaultPublic(BaseModel):
+    """An injected fault, with its kind's own fields beside these."""
+
+    model_config = ConfigDict(extra="allow")
+    id: str
+    vessel: str
+    kind: str
+    start_t: float = Field(description="sim s")
+    duration_s: float | None = Field(description="s; null: until deleted")
+    active: bool = Field(description="acting now")
 
 
 class TimeScaleUpdate(Schema):

@@ -10,6 +10,7 @@ from fastapi.testclient import TestClient
 
 from backend.api.main import create_app
 from backend.core.config import Settings
+from sim.config import SensorSettings
 from tests.utils.network import loopback_endpoint, peer_config
 from tests.utils.vessel_side import vessel_side
 
@@ -17,9 +18,10 @@ OPERATOR, OBSERVER = "operator-token", "observer-token"
 
 
 @contextmanager
-def embedded_app(data_dir: Path, **overrides) -> Iterator[FastAPI]:
+def embedded_app(data_dir: Path, sensors: SensorSettings = SensorSettings(), **overrides) -> Iterator[FastAPI]:
     """The backend's app (not yet started) with the vessel side running in this process
-    (tests/utils/vessel_side.py), on their own loopback bus and data folder."""
+    (tests/utils/vessel_side.py), on their own loopback bus and data folder; the simulated sensors
+    `make run`'s unless given."""
     settings = Settings(
         operator_token=OPERATOR,
         observer_token=OBSERVER,
@@ -27,14 +29,14 @@ def embedded_app(data_dir: Path, **overrides) -> Iterator[FastAPI]:
         **{"time_scale": 10.0, "viser_port": 0, **overrides},
     )
     endpoint = loopback_endpoint()
-    with vessel_side(settings.map, settings.vessels, settings.time_scale, endpoint):
+    with vessel_side(settings.map, settings.vessels, settings.time_scale, endpoint, sensors):
         yield create_app(settings, peer_config(connect=endpoint))
 
 
 @contextmanager
-def embedded(data_dir: Path, **overrides) -> Iterator[TestClient]:
+def embedded(data_dir: Path, sensors: SensorSettings = SensorSettings(), **overrides) -> Iterator[TestClient]:
     """The backend under a TestClient with the vessel side in this process (embedded_app)."""
-    with embedded_app(data_dir, **overrides) as app, TestClient(app) as client:
+    with embedded_app(data_dir, sensors, **overrides) as app, TestClient(app) as client:
         yield client
 
 

@@ -14,10 +14,12 @@ from bus.messages import (
     ActuatorCmd,
     ClockAck,
     Event,
+    GnssFix,
     Heartbeat,
+    ImuSample,
     LidarScan,
-    Nav,
     ResetVessel,
+    SetSensors,
     SetTimeScale,
     SetWind,
     SimReply,
@@ -26,7 +28,7 @@ from bus.messages import (
 )
 from maps.loader import load_map
 from sim.clock import Lockstep
-from sim.config import COMMAND_TIMEOUT_S, GnssNoise, SimConfig
+from sim.config import COMMAND_TIMEOUT_S, SensorSettings, SimConfig
 from sim.lidar import LidarConfig
 from sim.plant import SimState, ThrusterCmd
 from sim.simulator import RESUMED, STOPPED, Simulator, command_limits
@@ -40,7 +42,7 @@ AHEAD = ActuatorCmd(t=0.0, thrusters=(ThrusterCommand(force=250.0, azimuth=0.0),
 def gusty_run(seed: int) -> np.ndarray:
     sim = Simulator(
         {V: SimState()},
-        config=SimConfig(seed=seed, gnss_noise=GnssNoise(position_m=0.05)),
+        config=SimConfig(seed=seed, sensors=SensorSettings(gnss_sigma_m=0.05)),
         wind=WindSettings(speed=2.5, from_angle=np.radians(30), gust_std=1.0),
     )
     sim.run_for(60.0)
@@ -149,12 +151,18 @@ def test_the_running_simulator_sends_each_vessels_heartbeat(bus):
 
 
 def test_outputs_are_published_at_10_hz_sim_time(bus):
-    navs: list[Nav] = []
-    bus.subscribe(keys.nav(V), Nav, lambda _k, nav: navs.append(nav))
+    """The GNSS at every output instant, the IMU from the second on (a sample spans a period)."""
+    navs: list[GnssFix] = []
+    samples: list[ImuSample] = []
+    bus.subscribe(keys.sensors_gnss(V), GnssFix, lambda _k, fix: navs.append(fix))
+    bus.subscribe(keys.sensors_imu(V), ImuSample, lambda _k, sample: samples.append(sample))
     sim = Simulator({V: SimState()}, bus=bus, time_scale="max")
     sim.run_for(2.0)
-    wait_for(lambda: len(navs) == 20, what="20 nav messages")
+    wait_for(lambda: len(navs) == 20 and len(samples) == 19, what="20 GNSS and 19 IMU messages")
     assert np.allclose(np.diff([n.t for n in navs]), 0.1)
+    assert [n.restart for n in navs] == [True] + [False] * 19
+    assert np.allclose([s.t for s in samples], [n.t for n in navs[1:]])
+    assert np.allclose([s.period for s in samples], 0.1)
 
 
 def test_control_requests_are_checked_and_change_nothing_when_refused():
@@ -186,19 +194,50 @@ def test_lockstep_waits_for_a_due_participant(bus):
     sim = Simulator({V: SimState()}, bus=bus, time_scale="max")
     acted_at: list[float] = []
 
-    def participant(_key, nav: Nav) -> None:  # a 10 Hz controller that acts on every nav
+    def participant(_key, nav: GnssFix) -> None:  # a 10 Hz controller that acts on every fix
         acted_at.append(nav.t)
         if nav.t > sim.t + 1e-9:
             raise AssertionError("the clock ran ahead of the participant")
         bus.publish(keys.CLOCK_ACK, ClockAck(participant="ctrl", t=nav.t, period=0.1))
 
     sim.lockstep.ack(ClockAck(participant="ctrl", t=-0.1, period=0.1))  # due at t = 0
-    bus.subscribe(keys.nav(V), Nav, participant)
+    bus.subscribe(keys.sensors_gnss(V), GnssFix, participant)
     done = threading.Thread(target=sim.run_for, args=(3.0,))
     done.start()
     done.join(timeout=20)
     assert not done.is_alive()
     assert np.allclose(acted_at, np.arange(30) * 0.1)
+
+
+def test_lockstep_waits_for_the_command_of_the_instant_from_a_controller_that_streams(bus, monkeypatch):
+    """The DP node acks an instant after publishing its command, but the two reach the simulator on
+    different bus threads: a command that comes after its ack still acts from its own instant, so
+    a run is the same every time. (The first command is not waited for: nothing streams yet.)"""
+    arrived: list[tuple[float, float]] = []  # (sim time at arrival, the command's instant)
+    on_command = Simulator._on_command
+    monkeypatch.setattr(
+        Simulator, "_on_command", lambda self, key, cmd: (arrived.append((self.t, cmd.t)), on_command(self, key, cmd))
+    )
+    sim = Simulator({V: SimState()}, bus=bus, time_scale="max")
+
+    def controller(_key, fix: GnssFix) -> None:
+        command = ActuatorCmd(t=fix.t, thrusters=(ThrusterCommand(force=100.0, azimuth=0.0),) * 2)
+        if fix.t == 0.0:  # the first, in before its ack
+            bus.publish(keys.actuators_cmd(V), command)
+            wait_for(lambda: sim.vessels[V].received is not None, what="the first command")
+        else:
+            threading.Timer(0.05, bus.publish, (keys.actuators_cmd(V), command)).start()  # later than the ack
+        bus.publish(keys.CLOCK_ACK, ClockAck(participant="ctrl", t=fix.t, period=0.1))
+
+    sim.lockstep.ack(ClockAck(participant="ctrl", t=-0.1, period=0.1))  # due at t = 0
+    bus.subscribe(keys.sensors_gnss(V), GnssFix, controller)
+    done = threading.Thread(target=sim.run_for, args=(2.0,))
+    done.start()
+    done.join(timeout=20)
+    assert not done.is_alive()
+    wait_for(lambda: len(arrived) == 20, what="20 commands")
+    assert np.allclose([t for t, _ in arrived], np.arange(20) * 0.1)
+    assert np.allclose([stamp for _, stamp in arrived], np.arange(20) * 0.1)
 
 
 def test_lockstep_drops_a_silent_participant():
@@ -245,6 +284,25 @@ def test_lidar_scans_are_published_with_the_outputs(bus):
     points = np.array(scans[-1].points)
     assert len(points) > 1000  # a walled basin returns nearly every ray
     assert np.all(np.hypot(*(points - berth.eta[:2]).T) <= 100.0 + 0.2)
+
+
+def test_lidar_rain_set_at_run_time_reaches_the_scans():
+    """PUT /sim/sensors's lidar_rain_rate is the lidar's spurious_probability (sim.lidar): in open water
+    a dry lidar returns nothing, and in 10 % rain a tenth of its rays return from 0.5-5 m."""
+    sim = Simulator({V: SimState()}, config=SimConfig(lidar=LidarConfig(spurious_probability=0.02)))
+    assert sim.sensor_levels().lidar_rain_rate == 0.02  # the lidar's own level until one is set
+    dry = sim.submit(SimRequest(request=SetSensors(lidar_rain_rate=0.0)))
+    assert dry.sensors is not None and dry.sensors.lidar_rain_rate == 0.0
+    assert [sim.scan(V).points for _ in range(10)] == [()] * 10
+    rainy = sim.submit(SimRequest(request=SetSensors(lidar_rain_rate=0.1)))
+    assert rainy.sensors is not None and rainy.sensors.lidar_rain_rate == 0.1
+    assert rainy.sensors.gnss_sigma_m == 0.02  # the others keep theirs
+    assert sim.lidar is not None
+    rays = len(sim.lidar.angles)  # 1800, one per 0.2 deg
+    scans = [np.array(sim.scan(V).points) for _ in range(10)]
+    assert 0.08 * rays < np.mean([len(s) for s in scans]) < 0.12 * rays
+    ranges = np.hypot(*np.concatenate(scans).T)
+    assert ranges.min() >= 0.5 - 1e-3 and ranges.max() <= 5.0 + 1e-3
 
 
 @pytest.mark.parametrize("time_scale, scans_in_5_s", [(1.0, 50), (4.0, 25), (10.0, 10), ("max", 50)])
