@@ -35,8 +35,13 @@ class Client:
         self.queue.append(text)
         self.ready.set()
 
+    def close(self) -> None:
+        """End `next` now: the client has gone."""
+        self.closed = True
+        self.ready.set()
+
     async def next(self) -> str | None:
-        """The next message, or None once this client has been dropped for being too slow."""
+        """The next message, or None once this client has gone or been dropped for being too slow."""
         while not self.queue and not self.closed:
             self.ready.clear()
             await self.ready.wait()

@@ -134,6 +134,10 @@ class Services:
     def _send_alarm(self, alarm: Alarm) -> None:
         self.broadcaster.publish(alarm.vessel, self.alarm_message(alarm))
 
+    def pong_message(self, vessel: str, client_t: float) -> str:
+        """The WebSocket's `pong` to a client's `ping`, at the vessel's bus time now."""
+        return json.dumps({"type": "pong", "t": self._clock_t(vessel), "client_t": client_t})
+
     def alarm_message(self, alarm: Alarm) -> str:
         """The WebSocket's `alarm` message of it, at the vessel's bus time now."""
         return json.dumps(

@@ -1,7 +1,8 @@
 """The telemetry WebSocket's messages (CONTRACT.md "WebSocket"): JSON `{"type", "t", ...}`, one model
 per type, their union discriminated on `type`. The bodies are the REST schemas where one exists. The
 OpenAPI document carries the union as the component `TelemetryMessage` (backend/api/openapi.py), so
-the console's types of it are generated as the REST client's are."""
+the console's types of it are generated as the REST client's are; what a client may send (a `ping`)
+is `TelemetryClientMessage`."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from backend.api.schemas import (
     AlarmPublic,
     ConvexSetPublic,
     MissionPublic,
+    Number,
     Schema,
     TargetPublic,
     TrackPublic,
@@ -112,6 +114,22 @@ class AlarmMessage(AlarmPublic):
     t: SentT
 
 
+class PingMessage(Schema):
+    """From the client: asks for a `pong`, which comes behind the messages already queued for it, so
+    the round trip is how late the client's picture is, both ways."""
+
+    type: Literal["ping"]
+    client_t: Number = Field(description="the client's own clock when it sent this, echoed unchanged (the console: ms)")
+
+
+class PongMessage(Schema):
+    """The answer to a `ping`, in the order of the stream."""
+
+    type: Literal["pong"]
+    t: SentT
+    client_t: float = Field(description="the ping's client_t")
+
+
 class ErrorMessage(Schema):
     """The refusal of a connection, just before the server closes it (4401, 4404)."""
 
@@ -133,7 +151,11 @@ TelemetryMessage = Annotated[
     | SituationsMessage
     | HealthMessage
     | AlarmMessage
+    | PongMessage
     | ErrorMessage,
     Field(discriminator="type"),
 ]
 TELEMETRY_MESSAGE = TypeAdapter(TelemetryMessage)
+
+ClientMessage = PingMessage
+"""What a client may send on the stream (the OpenAPI component `TelemetryClientMessage`)."""

@@ -2,7 +2,8 @@
 
 - every error answer is `{"detail": "<one sentence>"}` (ErrorPublic), 422 too (backend.api.errors);
 - 401 is declared where a token is needed, 403 where an operator token is, 413 where a body is taken;
-- the telemetry WebSocket's messages are the component `TelemetryMessage` (backend.api.messages)."""
+- the telemetry WebSocket's messages are the component `TelemetryMessage`, what a client sends on it
+  `TelemetryClientMessage` (backend.api.messages)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from fastapi.openapi.utils import get_openapi
 from fastapi.routing import APIRoute, iter_route_contexts
 
 from backend.api.deps import current_operator, current_role
-from backend.api.messages import TELEMETRY_MESSAGE
+from backend.api.messages import TELEMETRY_MESSAGE, ClientMessage
 from backend.api.middleware import MAX_BODY_BYTES
 from backend.api.schemas import ErrorPublic
 
@@ -47,6 +48,7 @@ def document(app: FastAPI, description: str) -> dict[str, Any]:
     _add(components, ErrorPublic.model_json_schema(ref_template=REF))
     message = TELEMETRY_MESSAGE.json_schema(ref_template=REF, mode="serialization")
     _add(components, {"title": "TelemetryMessage", **message})
+    _add(components, {**ClientMessage.model_json_schema(ref_template=REF), "title": "TelemetryClientMessage"})
     for context in iter_route_contexts(app.routes):  # the routes as mounted, with the routers' prefixes
         route = context.original_route
         if isinstance(route, APIRoute) and route.include_in_schema:

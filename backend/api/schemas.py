@@ -8,7 +8,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AwareDatetime, BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from backend.core.config import MAX_COORDINATE_M
+from backend.core.config import MANUAL_MAX_RTT_S, MANUAL_MAX_TELEMETRY_AGE_S, MAX_COORDINATE_M
 from sim.config import MAX_TIME_SCALE, MIN_TIME_SCALE
 
 
@@ -119,6 +119,13 @@ class VesselHealth(Schema):
     components: dict[str, ComponentPublic] = Field(description="this vessel's simulator and DP node")
 
 
+class LinkLimits(Schema):
+    """How poor the console's link may be while it steers by hand (backend.core.config)."""
+
+    max_rtt_s: float = Field(description="longest round trip over the telemetry WebSocket, wall s")
+    max_telemetry_age_s: float = Field(description="oldest the newest state message may be, wall s")
+
+
 class Health(Schema):
     status: Literal["ok"]
     version: str
@@ -134,6 +141,11 @@ class Health(Schema):
     vessels: list[VesselHealth] = Field(default_factory=list, description="per vessel: navigation and components")
     planners_ready: bool = Field(
         default=True, description="true once the planners can take a plan without first building"
+    )
+    link_limits: LinkLimits = Field(
+        default_factory=lambda: LinkLimits(max_rtt_s=MANUAL_MAX_RTT_S, max_telemetry_age_s=MANUAL_MAX_TELEMETRY_AGE_S),
+        description="POST /vessels/{id}/manual refuses a command that thrusts when its rtt_s or "
+        "telemetry_age_s is over these",
     )
 
 
@@ -415,6 +427,23 @@ class ManualCommandRequest(Schema):
     sway_n: Number = Field(ge=-1000.0, le=1000.0)
     yaw_nm: Number = Field(ge=-1800.0, le=1800.0)
     hold_s: Number = Field(default=1.0, gt=0.0, le=10.0, description="s of vessel time it acts for (dead man)")
+    rtt_s: Number | None = Field(
+        default=None,
+        ge=0.0,
+        description="the sender's round trip over the telemetry WebSocket (ping to pong), wall s; "
+        "over GET /health's link_limits.max_rtt_s a command that thrusts is refused (409); none: not measured",
+    )
+    telemetry_age_s: Number | None = Field(
+        default=None,
+        ge=0.0,
+        description="wall s since the sender's newest state message arrived; over "
+        "link_limits.max_telemetry_age_s a command that thrusts is refused (409); none: not measured",
+    )
+
+    @property
+    def is_stop(self) -> bool:
+        """All zero: the thrusters idle, which no link is too poor for."""
+        return self.surge_n == 0.0 and self.sway_n == 0.0 and self.yaw_nm == 0.0
 
 
 class VesselModePublic(Schema):

@@ -91,6 +91,16 @@ NEVER_HEARD_S = 5.0
 SAFE_MODE_ACK_S = 1.0
 """Choice: wall seconds POST safe-mode waits for the DP node to say it has taken safe mode, before 503."""
 
+MANUAL_MAX_RTT_S = 0.5
+"""Choice: manual control is refused while the console's round trip over the telemetry WebSocket is
+longer than this: the operator steers by a picture at least half of it old, and a dead-man command
+(0.5 s of wall time, frontend/src/config.ts) would act for as long as it took to see its effect.
+GET /health gives it to the console, which refuses before sending (frontend/src/link.ts)."""
+
+MANUAL_MAX_TELEMETRY_AGE_S = 1.0
+"""Choice (issue 22): manual control is refused while the newest state the console has is older than
+this (wall s): ten missed 10 Hz state messages. Given to the console as MANUAL_MAX_RTT_S is."""
+
 HEALTH_PUBLISH_S = 1.0
 """Choice: WebSocket clients get the components' health this often (wall s), and at once on a change."""
 

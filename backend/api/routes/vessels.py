@@ -6,6 +6,7 @@ from fastapi import APIRouter, HTTPException, status
 
 from backend.api.deps import CurrentObserver, CurrentOperator, DrivenVesselDep, ServicesDep, VesselDep
 from backend.api.schemas import ManualCommandRequest, SafeModeRequest, VesselModePublic, VesselState
+from backend.core.config import MANUAL_MAX_RTT_S, MANUAL_MAX_TELEMETRY_AGE_S
 from backend.services import Services
 from backend.views import mission_ref
 
@@ -77,20 +78,40 @@ def safe_mode(
     response_model=VesselModePublic,
     responses={
         404: {"description": "Unknown vessel"},
-        409: {"description": "Not in safe mode"},
+        409: {"description": "Not in safe mode, or the sender's link is too poor to steer by"},
         503: {"description": "The DP node is not heard, so the command would not reach the thrusters"},
     },
 )
 def manual(
     _role: CurrentOperator, vessel_id: DrivenVesselDep, body: ManualCommandRequest, services: ServicesDep
 ) -> VesselModePublic:
-    """A dead-man command: it acts for hold_s seconds of vessel time, then the thrusters idle."""
+    """A dead-man command: it acts for hold_s seconds of vessel time, then the thrusters idle. One
+    that thrusts is refused (409) when the sender's link, as it measured it, is too poor to steer by
+    (GET /health `link_limits`); a stop never is. A script that leaves the figures out is not checked."""
+    if (poor_link := _link_refusal(body)) is not None:
+        raise HTTPException(status.HTTP_409_CONFLICT, poor_link)
     if services.runner.mode(vessel_id) == "safe":  # else the 409 below, whatever the DP node
         services.require_control(vessel_id)  # VesselSideUnavailable: 503 (api/errors.py)
     refusal = services.runner.manual(vessel_id, body.surge_n, body.sway_n, body.yaw_nm, body.hold_s)
     if refusal is not None:
         raise HTTPException(status.HTTP_409_CONFLICT, refusal.reason)
     return _mode(vessel_id, services)
+
+
+def _link_refusal(body: ManualCommandRequest) -> str | None:
+    if body.is_stop:
+        return None
+    if body.rtt_s is not None and body.rtt_s > MANUAL_MAX_RTT_S:
+        return (
+            f"The round trip to the console is {body.rtt_s * 1000:.0f} ms, over the "
+            f"{MANUAL_MAX_RTT_S * 1000:.0f} ms manual control allows: steer once the link is better."
+        )
+    if body.telemetry_age_s is not None and body.telemetry_age_s > MANUAL_MAX_TELEMETRY_AGE_S:
+        return (
+            f"The console's newest telemetry is {body.telemetry_age_s:.1f} s old, over the "
+            f"{MANUAL_MAX_TELEMETRY_AGE_S:g} s manual control allows: steer once it is current."
+        )
+    return None
 
 
 @router.post(

@@ -508,7 +508,9 @@ export interface paths {
         put?: never;
         /**
          * Manual
-         * @description A dead-man command: it acts for hold_s seconds of vessel time, then the thrusters idle.
+         * @description A dead-man command: it acts for hold_s seconds of vessel time, then the thrusters idle. One
+         *     that thrusts is refused (409) when the sender's link, as it measured it, is too poor to steer by
+         *     (GET /health `link_limits`); a stop never is. A script that leaves the figures out is not checked.
          */
         post: operations["manual_api_v1_vessels__vessel_id__manual_post"];
         delete?: never;
@@ -1140,6 +1142,8 @@ export interface components {
             components?: {
                 [key: string]: components["schemas"]["ComponentPublic"];
             };
+            /** @description POST /vessels/{id}/manual refuses a command that thrusts when its rtt_s or telemetry_age_s is over these */
+            link_limits?: components["schemas"]["LinkLimits"];
             /**
              * Map
              * @description id of the harbour map this backend runs (GET /maps/{id})
@@ -1237,6 +1241,22 @@ export interface components {
              */
             type: "lidar";
         };
+        /**
+         * LinkLimits
+         * @description How poor the console's link may be while it steers by hand (backend.core.config).
+         */
+        LinkLimits: {
+            /**
+             * Max Rtt S
+             * @description longest round trip over the telemetry WebSocket, wall s
+             */
+            max_rtt_s: number;
+            /**
+             * Max Telemetry Age S
+             * @description oldest the newest state message may be, wall s
+             */
+            max_telemetry_age_s: number;
+        };
         /** ManualCommandRequest */
         ManualCommandRequest: {
             /**
@@ -1245,10 +1265,20 @@ export interface components {
              * @default 1
              */
             hold_s?: number;
+            /**
+             * Rtt S
+             * @description the sender's round trip over the telemetry WebSocket (ping to pong), wall s; over GET /health's link_limits.max_rtt_s a command that thrusts is refused (409); none: not measured
+             */
+            rtt_s?: number | null;
             /** Surge N */
             surge_n: number;
             /** Sway N */
             sway_n: number;
+            /**
+             * Telemetry Age S
+             * @description wall s since the sender's newest state message arrived; over link_limits.max_telemetry_age_s a command that thrusts is refused (409); none: not measured
+             */
+            telemetry_age_s?: number | null;
             /** Yaw Nm */
             yaw_nm: number;
         };
@@ -1502,6 +1532,27 @@ export interface components {
              * @description stage 1, the warm-start search, wall s
              */
             search_s: number;
+        };
+        /**
+         * PongMessage
+         * @description The answer to a `ping`, in the order of the stream.
+         */
+        PongMessage: {
+            /**
+             * Client T
+             * @description the ping's client_t
+             */
+            client_t: number;
+            /**
+             * T
+             * @description bus time it was sent at, s
+             */
+            t: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "pong";
         };
         /** Pose */
         Pose: {
@@ -1766,8 +1817,25 @@ export interface components {
              */
             t_crit?: number | null;
         };
+        /**
+         * TelemetryClientMessage
+         * @description From the client: asks for a `pong`, which comes behind the messages already queued for it, so
+         *     the round trip is how late the client's picture is, both ways.
+         */
+        TelemetryClientMessage: {
+            /**
+             * Client T
+             * @description the client's own clock when it sent this, echoed unchanged (the console: ms)
+             */
+            client_t: number;
+            /**
+             * Type
+             * @constant
+             */
+            type: "ping";
+        };
         /** TelemetryMessage */
-        TelemetryMessage: components["schemas"]["StateMessage"] | components["schemas"]["PlanMessage"] | components["schemas"]["MissionMessage"] | components["schemas"]["LidarMessage"] | components["schemas"]["ObstaclesMessage"] | components["schemas"]["TrafficMessage"] | components["schemas"]["TracksMessage"] | components["schemas"]["ConvexSetMessage"] | components["schemas"]["EventMessage"] | components["schemas"]["SituationsMessage"] | components["schemas"]["HealthMessage"] | components["schemas"]["AlarmMessage"] | components["schemas"]["ErrorMessage"];
+        TelemetryMessage: components["schemas"]["StateMessage"] | components["schemas"]["PlanMessage"] | components["schemas"]["MissionMessage"] | components["schemas"]["LidarMessage"] | components["schemas"]["ObstaclesMessage"] | components["schemas"]["TrafficMessage"] | components["schemas"]["TracksMessage"] | components["schemas"]["ConvexSetMessage"] | components["schemas"]["EventMessage"] | components["schemas"]["SituationsMessage"] | components["schemas"]["HealthMessage"] | components["schemas"]["AlarmMessage"] | components["schemas"]["PongMessage"] | components["schemas"]["ErrorMessage"];
         /** ThrusterPublic */
         ThrusterPublic: {
             /** Azimuth Deg */
@@ -3754,7 +3822,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description Not in safe mode */
+            /** @description Not in safe mode, or the sender's link is too poor to steer by */
             409: {
                 headers: {
                     [name: string]: unknown;

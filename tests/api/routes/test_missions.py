@@ -218,6 +218,51 @@ def test_manual_only_in_safe_mode(api, operator):
     assert rearm.json() == {"detail": f"Vessel '{V}' is not in safe mode; there is nothing to re-arm."}
 
 
+def test_manual_refused_over_a_poor_link(api, operator):
+    """The console's figures over the limits of GET /health refuse a command that thrusts; a stop
+    and a script that sends no figures are taken."""
+    assert api.post(f"/api/v1/vessels/{V}/safe-mode", json={"reason": "test"}, headers=operator).status_code == 200
+    limits = api.get("/api/v1/health").json()["link_limits"]
+    assert limits == {"max_rtt_s": 0.5, "max_telemetry_age_s": 1.0}
+    push = {"surge_n": 200.0, "sway_n": 0.0, "yaw_nm": 0.0}
+    slow = api.post(
+        f"/api/v1/vessels/{V}/manual", json={**push, "rtt_s": 0.8, "telemetry_age_s": 0.1}, headers=operator
+    )
+    assert slow.status_code == 409 and slow.json() == {
+        "detail": "The round trip to the console is 800 ms, over the 500 ms manual control allows: "
+        "steer once the link is better."
+    }
+    old = api.post(
+        f"/api/v1/vessels/{V}/manual", json={**push, "rtt_s": 0.05, "telemetry_age_s": 1.4}, headers=operator
+    )
+    assert old.status_code == 409 and old.json() == {
+        "detail": "The console's newest telemetry is 1.4 s old, over the 1 s manual control allows: "
+        "steer once it is current."
+    }
+    stop = {"surge_n": 0.0, "sway_n": 0.0, "yaw_nm": 0.0, "rtt_s": 0.8, "telemetry_age_s": 1.4}
+    assert api.post(f"/api/v1/vessels/{V}/manual", json=stop, headers=operator).status_code == 200
+    at_limits = {**push, "rtt_s": 0.5, "telemetry_age_s": 1.0}
+    assert api.post(f"/api/v1/vessels/{V}/manual", json=at_limits, headers=operator).status_code == 200
+    assert api.post(f"/api/v1/vessels/{V}/manual", json=push, headers=operator).status_code == 200
+
+
+@pytest.mark.parametrize(
+    ("figures", "detail"),
+    [
+        ('"rtt_s": NaN', "Invalid rtt_s: must be a finite number, not NaN or infinity."),
+        ('"rtt_s": -0.1', "Invalid rtt_s: input should be greater than or equal to 0."),
+        ('"telemetry_age_s": "0.2"', "Invalid telemetry_age_s: input should be a valid number."),
+        ('"telemetry_age_s": Infinity', "Invalid telemetry_age_s: must be a finite number, not NaN or infinity."),
+    ],
+)
+def test_manual_link_figures_must_be_finite_non_negative_numbers(api, operator, figures, detail):
+    body = '{"surge_n": 100, "sway_n": 0, "yaw_nm": 0, ' + figures + "}"
+    response = api.post(
+        f"/api/v1/vessels/{V}/manual", content=body, headers={**operator, "Content-Type": "application/json"}
+    )
+    assert response.status_code == 422 and response.json() == {"detail": detail}
+
+
 def test_safe_mode_needs_an_operator(api, observer):
     response = api.post(f"/api/v1/vessels/{V}/safe-mode", json={"reason": "test"}, headers=observer)
     assert response.status_code == 403

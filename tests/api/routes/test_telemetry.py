@@ -193,6 +193,19 @@ def test_the_docking_convex_set_reaches_the_stream_and_is_withdrawn(client, oper
     assert withdrawn["A"] == withdrawn["b"] == withdrawn["contacts"] == []
 
 
+def test_a_ping_is_answered_by_a_pong_in_the_stream(client):
+    """A pong echoes its ping's client_t and fits the schema; what is not a ping is ignored."""
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
+        ws.send_text("not json")
+        ws.send_text(json.dumps({"type": "ping", "client_t": "soon"}))
+        ws.send_text(json.dumps({"type": "ping", "client_t": 1234.5}))
+        pong = _next_of(ws, "pong")
+        assert TELEMETRY_MESSAGE.validate_python(pong).type == "pong"
+        assert pong["client_t"] == 1234.5 and pong["t"] > 0
+        ws.send_text(json.dumps({"type": "ping", "client_t": 2}))
+        assert _next_of(ws, "pong")["client_t"] == 2
+
+
 def _next_of(ws, kind: str, limit: int = 3000) -> dict:
     for _ in range(limit):
         message = json.loads(ws.receive_text())
