@@ -29,6 +29,13 @@ export const PLOT_WINDOW_S = 120;
  */
 export const MANUAL_PERIOD_MS = 200;
 export const MANUAL_HOLD_WALL_S = 0.5;
+/**
+ * Choice: the console pings over the telemetry WebSocket twice a second, so the round trip it shows
+ * is at most half a second old; a ping left unanswered counts from when it was sent, so a stall
+ * shows at once whatever the period. The header's link figures are redrawn four times a second.
+ */
+export const PING_PERIOD_MS = 500;
+export const LINK_SHOW_PERIOD_MS = 250;
 /** Choice: safe mode is entered by holding its button this long. */
 export const SAFE_MODE_HOLD_MS = 1200;
 /**

@@ -34,6 +34,8 @@ import { StatusBar } from "./panels/status";
 import { ThrusterPanel, WindPanel } from "./panels/thrusters";
 import { VelocityPlot } from "./panels/velocityPlot";
 import { chooseVessel, showVesselChoice } from "./panels/vesselSelector";
+import { LINK_SHOW_PERIOD_MS, PING_PERIOD_MS } from "./config";
+import { type LinkLimits, LinkMeter, linkFields, manualRefusal } from "./link";
 import { Route } from "./route";
 import { TelemetrySocket } from "./telemetry";
 import { Notice, attempt } from "./ui/notice";
@@ -105,8 +107,10 @@ async function main(): Promise<void> {
   showVesselChoice($("#vessel-choice"), known, vessel);
   // Without its map the console still comes up, on an empty chart around the vessel: safe mode
   // and manual control must never hang on a drawing.
+  let linkLimits: LinkLimits | null = null; // unknown: the backend alone judges the link
   const harbour = await unwrap(api.GET("/api/v1/health")).then((health) => {
     show3dLink($<HTMLAnchorElement>("#view-3d"), health.view_3d_port ?? null);
+    linkLimits = health.link_limits ?? null;
     return loadHarbour(api, health.map);
   }).catch((error: Error) => {
     notice.error(`No harbour map: ${error.message} The chart is empty; every control still works.`);
@@ -162,11 +166,14 @@ async function main(): Promise<void> {
       if (missionId) await commands.abort(missionId);
     },
   }, run);
+  const link = new LinkMeter();
+  const linkNow = () => link.reading(performance.now());
   const safeMode = new SafeModeControl($("header.topbar"), $("#manual-panel"), {
     enterSafeMode: () => commands.enterSafeMode("operator pressed safe mode"),
     // A real vessel (no simulator) lives in real time.
     timeScale: async () => (await sim.available())?.time_scale ?? 1,
-    sendManual: (command) => commands.manual(command),
+    sendManual: (command) => commands.manual({ ...command, ...linkFields(linkNow()) }),
+    manualRefusal: () => manualRefusal(linkNow(), linkLimits),
     rearm: () => commands.rearm(),
   }, run);
 
@@ -229,8 +236,12 @@ async function main(): Promise<void> {
     if (clock) simPanel.open(clock);
   });
 
-  new TelemetrySocket(() => telemetryUrl(vessel, tokens.get() ?? ""), {
-    state: onState,
+  const telemetry = new TelemetrySocket(() => telemetryUrl(vessel, tokens.get() ?? ""), {
+    state: (state) => {
+      link.stateArrived(performance.now());
+      onState(state);
+    },
+    pong: (pong) => link.pong(pong.client_t, performance.now()),
     event: (event) => events.add(event),
     mission: showMission,
     plan: (plan) => plans.showActive(plan.points),
@@ -245,10 +256,17 @@ async function main(): Promise<void> {
     convex_set: (set) => latest && plans.showConvexSet(set, latest.pose),
     health: (message) => health.show(message),
     alarm: (message) => alarms.show(message),
-  }, (link) => {
-    status.showLink(link);
-    if (link.kind === "refused") void signInAgain(`The telemetry stream refused the token: ${link.reason}`);
-  }).open();
+  }, (connection) => {
+    status.showLink(connection);
+    if (connection.kind === "connecting") link.reset();
+    if (connection.kind === "refused") void signInAgain(`The telemetry stream refused the token: ${connection.reason}`);
+  });
+  telemetry.open();
+  window.setInterval(() => {
+    const ping = LinkMeter.ping(performance.now());
+    if (telemetry.send(ping)) link.sent(ping);
+  }, PING_PERIOD_MS);
+  window.setInterval(() => status.showLinkHealth(linkNow(), linkLimits), LINK_SHOW_PERIOD_MS);
 
   // The browser tests read the map and layers through this handle.
   Object.assign(window, { ferryConsole: { map: view.map, frame: view.frame, lidar, obstaclePoints } });

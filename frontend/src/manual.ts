@@ -18,6 +18,9 @@ export interface ManualCommand {
   sway_n: number;
   yaw_nm: number;
   hold_s: number;
+  /** The link as this console measured it (link.ts linkFields), for the backend to judge. */
+  rtt_s?: number;
+  telemetry_age_s?: number;
 }
 
 /** Keys held -> axes: W/S or Up/Down surge, A/D sway, Q/E or Left/Right yaw (port is negative). */

@@ -35,7 +35,7 @@ export type Handlers = { [K in MessageType]?: (message: MessageOf<K>) => void };
 /** Every type the console takes: a type added to the schema fails the build here until it is listed. */
 const KNOWN: Record<MessageType, true> = {
   state: true, plan: true, mission: true, lidar: true, obstacles: true, traffic: true, convex_set: true,
-  event: true, situations: true, health: true, tracks: true, alarm: true,
+  event: true, situations: true, health: true, tracks: true, alarm: true, pong: true,
 };
 
 /** Hand a decoded message to the handler of its type; false when nothing handles it. */

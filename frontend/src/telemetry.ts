@@ -4,6 +4,7 @@
  * 4401 means the token is wrong: retrying cannot help, so it stops and says so.
  */
 
+import type { Ping } from "./link";
 import { type Handlers, dispatch } from "./messages";
 
 export type LinkStatus =
@@ -66,6 +67,13 @@ export class TelemetrySocket {
       this.onStatus({ kind: "retrying", inS, reason: event.reason || "connection lost" });
       this.retryTimer = window.setTimeout(() => this.open(), inS * 1000);
     };
+  }
+
+  /** Send on the open connection; false when there is none (the message is dropped). */
+  send(message: Ping): boolean {
+    if (this.socket?.readyState !== WebSocket.OPEN) return false;
+    this.socket.send(JSON.stringify(message));
+    return true;
   }
 
   private checkStale(): void {

@@ -13,6 +13,8 @@ export interface SafeModeActions {
   /** The simulator's time scale, which turns the dead-man's wall-time hold into vessel time. */
   timeScale(): Promise<number | "max">;
   sendManual(command: ManualCommand): Promise<void>;
+  /** Why the link is too poor to steer by now, in one sentence; null when it is good enough. */
+  manualRefusal(): string | null;
   rearm(): Promise<void>;
 }
 
@@ -25,6 +27,7 @@ export class SafeModeControl {
   private readonly knob: HTMLElement;
   private readonly rearmButton: HTMLButtonElement;
   private readonly readout: HTMLElement;
+  private readonly refusal: HTMLElement;
   private safe = false;
   private stick: Pick<Axes, "surge" | "sway"> = { surge: 0, sway: 0 };
   private readonly keys = new Set<string>();
@@ -39,6 +42,7 @@ export class SafeModeControl {
     this.knob = manualPanel.querySelector(".stick-knob")!;
     this.rearmButton = manualPanel.querySelector("button[data-action=rearm]")!;
     this.readout = manualPanel.querySelector(".manual-readout")!;
+    this.refusal = manualPanel.querySelector(".manual-refusal")!;
     guardWithHold(this.button, SAFE_MODE_HOLD_MS, () => run(() => actions.enterSafeMode()));
     this.rearmButton.onclick = () => this.rearmPressed();
     this.bindStick(manualPanel.querySelector(".stick")!);
@@ -63,11 +67,17 @@ export class SafeModeControl {
     return { surge: this.stick.surge || keys.surge, sway: this.stick.sway || keys.sway, yaw: keys.yaw };
   }
 
-  /** Send while there is input, then one zero command, so letting go stops the thrust at once. */
+  /**
+   * Send while there is input, then one zero command, so letting go stops the thrust at once. Over
+   * a poor link the input counts as let go, and the panel says why.
+   */
   private sendTick(): void {
     if (!this.safe) return;
     const axes = this.axes();
-    const moving = !isIdle(axes);
+    const refusal = this.actions.manualRefusal();
+    this.refusal.hidden = refusal === null;
+    this.refusal.textContent = refusal ?? "";
+    const moving = !isIdle(axes) && refusal === null;
     this.readout.textContent = `surge ${pct(axes.surge)}  sway ${pct(axes.sway)}  yaw ${pct(axes.yaw)}`;
     if (!moving && !this.sentMoving) return;
     this.sentMoving = moving;

@@ -1,7 +1,11 @@
-/** The top bar's readings: the vessel's mode, its mission, sim time and the telemetry link. */
+/**
+ * The top bar's readings: the vessel's mode, its mission, sim time, the telemetry link's status and
+ * its health (round trip and telemetry age, amber then red as they near and pass manual control's limits).
+ */
 
 import type { VesselState } from "../api/client";
 import { formatDuration } from "../format";
+import { type LinkLimits, type LinkReading, linkLevel, linkReadingText } from "../link";
 import type { LinkStatus } from "../telemetry";
 
 export function linkText(status: LinkStatus): string {
@@ -19,12 +23,14 @@ export class StatusBar {
   private readonly mission: HTMLElement;
   private readonly clock: HTMLElement;
   private readonly link: HTMLElement;
+  private readonly linkHealth: HTMLElement;
 
   constructor(root: HTMLElement) {
     this.mode = root.querySelector("#mode")!;
     this.mission = root.querySelector("#mission-ref")!;
     this.clock = root.querySelector("#clock")!;
     this.link = root.querySelector("#link")!;
+    this.linkHealth = root.querySelector("#link-health")!;
   }
 
   showState(state: VesselState): void {
@@ -37,5 +43,10 @@ export class StatusBar {
   showLink(status: LinkStatus): void {
     this.link.dataset.kind = status.kind;
     this.link.textContent = linkText(status);
+  }
+
+  showLinkHealth(reading: LinkReading, limits: LinkLimits | null): void {
+    this.linkHealth.dataset.level = linkLevel(reading, limits);
+    this.linkHealth.textContent = linkReadingText(reading);
   }
 }
