@@ -55,7 +55,9 @@ def test_the_websocket_messages_are_a_union_on_type():
     assert message["discriminator"]["propertyName"] == "type"
     assert set(message["discriminator"]["mapping"]) == {
         "state", "plan", "mission", "lidar", "obstacles", "traffic", "tracks", "convex_set", "event", "situations",
-        "health", "alarm", "error",
+        "health", "alarm", "pong", "error",
     }  # fmt: skip
+    ping = DOCUMENT["components"]["schemas"]["TelemetryClientMessage"]
+    assert ping["properties"]["type"]["const"] == "ping" and ping["required"] == ["type", "client_t"]
     event = DOCUMENT["components"]["schemas"]["EventMessage"]
     assert event["properties"]["at"]["format"] == "date-time"
