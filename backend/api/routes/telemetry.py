@@ -69,11 +69,11 @@ async def telemetry(websocket: WebSocket, vessel: str = "", token: str = "") -> 
 async def _answer_pings(websocket: WebSocket, services: Services, client: Client) -> None:
     """Queue a pong for each ping until the client goes; then wake the sender, which stops."""
     try:
-        while True:
+        while (message := await websocket.receive())["type"] != "websocket.disconnect":
             try:
-                ping = PING.validate_json(await websocket.receive_text())
+                ping = PING.validate_json(message.get("text") or "")  # a binary frame is not a ping either
             except ValidationError:
                 continue
             client.offer(services.pong_message(client.vessel, ping.client_t))
-    except (WebSocketDisconnect, RuntimeError):  # RuntimeError: the server closed it meanwhile
+    finally:
         client.close()

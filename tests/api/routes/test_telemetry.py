@@ -197,6 +197,7 @@ def test_a_ping_is_answered_by_a_pong_in_the_stream(client):
     """A pong echoes its ping's client_t and fits the schema; what is not a ping is ignored."""
     with client.websocket_connect(f"/api/v1/ws/telemetry?vessel=milliampere&token={OBSERVER}") as ws:
         ws.send_text("not json")
+        ws.send_bytes(b"\x00")
         ws.send_text(json.dumps({"type": "ping", "client_t": "soon"}))
         ws.send_text(json.dumps({"type": "ping", "client_t": 1234.5}))
         pong = _next_of(ws, "pong")
