@@ -5,22 +5,24 @@
     Faults().active(vessel, t) -> list[Fault]                                   in the order added
 
 A kind is one small class: its fields are the kind's own parameters (checked by pydantic, so a
-wrong one is a sentence), and it overrides what it changes of the vessel's outputs; the rest pass
-through. Whether a fault acts is decided on sim time alone (from start_t, for duration_s or until
-removed), so a run at time scale 'max' is the same every time.
+wrong one is a sentence), and it overrides what it changes of the vessel's sensors (gnss, imu,
+lidar) or of what drives its thrusters (thrusters); the rest pass through. Whether a fault acts
+is decided on sim time alone (from start_t, for duration_s or until removed), so a run at time
+scale 'max' is the same every time.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import ClassVar
+from dataclasses import dataclass, replace
+from typing import Annotated, ClassVar
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from bus.messages import FaultInfo, GnssFix, ImuSample
+from bus.messages import FaultInfo, GnssFix, ImuSample, LidarScan
 from bus.ticks import EPS_S
+from sim.plant import SimState, ThrusterCmd
 
 
 class FaultError(ValueError):
@@ -38,6 +40,17 @@ class Fault(BaseModel):
 
     def imu(self, sample: ImuSample) -> ImuSample:
         return sample
+
+    def thrusters(self, cmd: ThrusterCmd, state: SimState) -> ThrusterCmd:
+        """What the thrusters are driven to this step, from the command and their state."""
+        return cmd
+
+    def lidar(self, scan: LidarScan | None) -> LidarScan | None:
+        """The scan published, or None for none."""
+        return scan
+
+
+Pod = Annotated[int, Field(ge=0, le=1, description="0 the fore thruster, 1 the aft")]
 
 
 class GnssLoss(Fault):
@@ -95,7 +108,69 @@ class NavDropout(Fault):
         return sample.model_copy(update={"valid": False})
 
 
-KINDS: dict[str, type[Fault]] = {k.kind: k for k in (GnssLoss, GnssDegraded, GnssJump, HeadingLoss, NavDropout)}
+class ThrusterLoss(Fault):
+    """One pod gives no force (a tripped motor drive): its propeller runs down, as its rpm feedback
+    shows; its azimuth still turns."""
+
+    kind: ClassVar[str] = "thruster_loss"
+    pod: Pod
+
+    def thrusters(self, cmd: ThrusterCmd, state: SimState) -> ThrusterCmd:
+        return replace(cmd, force=_with(cmd.force, self.pod, 0.0))
+
+
+class AzimuthStuck(Fault):
+    """One pod's azimuth stays where it is (a seized slewing gear); its propeller still answers."""
+
+    kind: ClassVar[str] = "azimuth_stuck"
+    pod: Pod
+
+    def thrusters(self, cmd: ThrusterCmd, state: SimState) -> ThrusterCmd:
+        return replace(cmd, azimuth=_with(cmd.azimuth, self.pod, float(state.azimuth[self.pod])))
+
+
+class ThrustReduced(Fault):
+    """One pod (or, without `pod`, both) gives only `factor` of the force asked for (a fouled
+    propeller, a derated drive)."""
+
+    kind: ClassVar[str] = "thrust_reduced"
+    factor: float = Field(ge=0.0, lt=1.0, description="the share of the commanded force delivered")
+    pod: Pod | None = None
+
+    def thrusters(self, cmd: ThrusterCmd, state: SimState) -> ThrusterCmd:
+        force = cmd.force
+        for pod in (0, 1) if self.pod is None else (self.pod,):
+            force = _with(force, pod, force[pod] * self.factor)
+        return replace(cmd, force=force)
+
+
+class LidarSilence(Fault):
+    """The lidar publishes nothing (a failed unit or its link)."""
+
+    kind: ClassVar[str] = "lidar_silence"
+
+    def lidar(self, scan: LidarScan | None) -> LidarScan | None:
+        return None
+
+
+def _with(pair: tuple[float, float], index: int, value: float) -> tuple[float, float]:
+    return (value, pair[1]) if index == 0 else (pair[0], value)
+
+
+KINDS: dict[str, type[Fault]] = {
+    k.kind: k
+    for k in (
+        GnssLoss,
+        GnssDegraded,
+        GnssJump,
+        HeadingLoss,
+        NavDropout,
+        ThrusterLoss,
+        AzimuthStuck,
+        ThrustReduced,
+        LidarSilence,
+    )
+}
 
 
 def make(kind: str, params: dict[str, float]) -> Fault:
@@ -136,7 +211,7 @@ class Injected:
             id=self.id,
             vessel=self.vessel,
             kind=self.fault.kind,
-            params=self.fault.model_dump(),
+            params=self.fault.model_dump(exclude_none=True),  # an optional field left out is not a number
             start_t=self.start_t,
             duration_s=self.duration_s,
             active=self.active(t),

@@ -1,6 +1,7 @@
 """The world as a vessel would present it: it listens for actuator commands and publishes raw
-sensor messages (GNSS compass, IMU: sim.sensors, under the faults injected: sim.faults), actuator
-state and the clock on the bus, exactly as the real milliAmpere would. The navigation estimate is
+sensor messages (GNSS compass, IMU: sim.sensors; lidar), actuator state and the clock on the bus,
+exactly as the real milliAmpere would; the faults injected (sim.faults) act on the sensors and on
+what drives the thrusters. The navigation estimate is
 not the simulator's: the vessel side's observer (navigation/) makes it from the sensors.
 
 One thread owns all state: it paces the clock, answers control requests (time scale, wind, reset,
@@ -310,14 +311,19 @@ class Simulator:
                 self._commanded.wait(left)
 
     def _thrusters(self, vid: str, vessel: SimVessel) -> ThrusterCmd:
-        """What the thrusters do this step: the held command, or no force once it has timed out."""
+        """What the thrusters do this step: the held command, or no force once it has timed out, as the
+        faults injected leave it (sim.faults)."""
         received = vessel.received  # once: the bus thread may replace it meanwhile
         if received is None:
-            return NO_COMMAND
-        if self._timed_out(received) != vessel.stopped:
-            vessel.stopped = not vessel.stopped
-            self._say(vid, "warning" if vessel.stopped else "info", STOPPED if vessel.stopped else RESUMED)
-        return ThrusterCmd(azimuth=received.cmd.azimuth) if vessel.stopped else received.cmd
+            cmd = NO_COMMAND
+        else:
+            if self._timed_out(received) != vessel.stopped:
+                vessel.stopped = not vessel.stopped
+                self._say(vid, "warning" if vessel.stopped else "info", STOPPED if vessel.stopped else RESUMED)
+            cmd = ThrusterCmd(azimuth=received.cmd.azimuth) if vessel.stopped else received.cmd
+        for fault in self.faults.active(vid, self.t):
+            cmd = fault.thrusters(cmd, vessel.state)
+        return cmd
 
     def _timed_out(self, received: Received) -> bool:
         sim_limit_s, wall_limit_s = command_limits(self.pacer.time_scale, self.config.output_period_s)
@@ -489,7 +495,11 @@ class Simulator:
     def _publish_scans(self) -> None:
         assert self.bus is not None
         for vessel in self.vessels:
-            self.bus.publish(keys.lidar(vessel), self.scan(vessel))
+            scan: LidarScan | None = self.scan(vessel)
+            for fault in self.faults.active(vessel, self.t):
+                scan = fault.lidar(scan)
+            if scan is not None:
+                self.bus.publish(keys.lidar(vessel), scan)
 
     def traffic_message(self) -> Traffic:
         return Traffic(

@@ -207,7 +207,8 @@ def _fault_shape(kind: str) -> dict[str, Any]:
 class FaultCreate(BaseModel):
     """A fault to inject: the kind's own fields (numbers) beside these, e.g. `"north_m": 3` for
     `gnss_jump`. Kinds: gnss_loss, gnss_degraded {sigma_m}, gnss_jump {north_m, east_m},
-    heading_loss, nav_dropout."""
+    heading_loss, nav_dropout, thruster_loss {pod}, azimuth_stuck {pod}, thrust_reduced {factor,
+    pod?}, lidar_silence (pod 0 is the fore thruster, 1 the aft)."""
 
     model_config = ConfigDict(
         extra="allow", allow_inf_nan=False, json_schema_extra={"oneOf": [_fault_shape(k) for k in FAULT_KINDS]}

@@ -1,5 +1,6 @@
-"""Faults in the simulator (sim.faults): each kind changes what it should of the sensors, from its
-start for its duration or until removed; a wrong request is one sentence and changes nothing."""
+"""Faults in the simulator (sim.faults): each kind changes what it should of the sensors or the
+thrusters, from its start for its duration or until removed; a wrong request is one sentence and
+changes nothing."""
 
 from __future__ import annotations
 
@@ -9,8 +10,20 @@ import numpy as np
 import pytest
 
 from bus import keys
-from bus.messages import AddFault, GnssFix, ImuSample, RemoveFault, SetSensors, SimRequest
+from bus.messages import (
+    ActuatorCmd,
+    ActuatorState,
+    AddFault,
+    GnssFix,
+    ImuSample,
+    LidarScan,
+    RemoveFault,
+    SetSensors,
+    SimRequest,
+    ThrusterCommand,
+)
 from sim.config import IDEAL_SENSORS, SensorSettings, SimConfig
+from sim.lidar import LidarConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
 from tests.utils.waiting import wait_for
@@ -70,12 +83,72 @@ def test_each_gnss_kind_does_what_it_says_until_removed(bus, kind, params, check
     assert all(fixes[t].position_valid and fixes[t].heading_valid and samples[t].valid for t in (0.4, 1.0, 1.4))
 
 
+TURNED = ActuatorCmd(t=0.0, thrusters=(ThrusterCommand(force=250.0, azimuth=1.0),) * 2)
+
+
+def driven(bus, sim: Simulator, seconds: float) -> ActuatorState:
+    """TURNED commanded every 0.2 s, as a controller streams it, for `seconds` of sim time; the
+    actuator state the simulator then reports (what a monitor on the vessel sees)."""
+    states: list[ActuatorState] = []
+    bus.subscribe(keys.actuators_state(V), ActuatorState, lambda _k, m: states.append(m))
+    for _ in range(round(seconds / 0.2)):
+        before = sim.vessels[V].received
+        bus.publish(keys.actuators_cmd(V), TURNED.model_copy(update={"t": sim.t}))
+        wait_for(lambda before=before: sim.vessels[V].received is not before, what="the command")
+        sim.run_for(0.2)
+    reported_t = sim.t - sim.config.output_period_s
+    return wait_for(lambda: next((m for m in reversed(states) if m.t >= reported_t - 1e-6), None), what="the state")
+
+
+@pytest.mark.parametrize(
+    "kind, params, forces, azimuths",
+    [
+        ("thruster_loss", {"pod": 0.0}, (0.0, 250.0), (1.0, 1.0)),
+        ("azimuth_stuck", {"pod": 1.0}, (250.0, 250.0), (1.0, 0.0)),
+        ("thrust_reduced", {"factor": 0.5}, (125.0, 125.0), (1.0, 1.0)),
+        ("thrust_reduced", {"factor": 0.5, "pod": 1.0}, (250.0, 125.0), (1.0, 1.0)),
+    ],
+)
+def test_each_thruster_kind_shows_in_the_actuator_feedback_until_removed(bus, kind, params, forces, azimuths):
+    """From rest, both pods asked for 250 N at 1 rad: the fault's pod delivers what the fault leaves
+    of it, as the reported state shows; removed, the pods answer the command again."""
+    sim = Simulator({V: SimState()}, bus=bus, time_scale="max")
+    fault = ask(sim, AddFault(vessel=V, kind=kind, params=params)).fault_id
+    state = driven(bus, sim, 4.0)
+    assert [t.force for t in state.thrusters] == pytest.approx(forces, abs=5.0)
+    assert [t.azimuth for t in state.thrusters] == pytest.approx(azimuths, abs=0.02)
+    assert ask(sim, RemoveFault(id=fault)).ok
+    state = driven(bus, sim, 4.0)
+    assert [t.force for t in state.thrusters] == pytest.approx((250.0, 250.0), abs=5.0)
+    assert [t.azimuth for t in state.thrusters] == pytest.approx((1.0, 1.0), abs=0.02)
+
+
+def test_lidar_silence_publishes_no_scan_while_it_lasts(bus):
+    scans: list[float] = []
+    bus.subscribe(keys.lidar(V), LidarScan, lambda _k, s: scans.append(round(s.t, 1)))
+    sim = Simulator({V: SimState()}, bus=bus, config=SimConfig(lidar=LidarConfig()), time_scale="max")
+    ask(sim, AddFault(vessel=V, kind="lidar_silence", start_t=1.0, duration_s=1.0))
+    sim.run_for(3.0)
+    wait_for(lambda: 2.9 in scans, what="the scans after the silence")
+    assert not [t for t in scans if 1.0 <= t < 2.0]
+    assert {0.0, 0.9, 2.0, 2.9} <= set(scans)
+
+
 @pytest.mark.parametrize(
     "request_, sentence",
     [
         (
             AddFault(vessel=V, kind="gnss_spoof"),
-            "Unknown fault kind 'gnss_spoof'; known: gnss_loss, gnss_degraded, gnss_jump, heading_loss, nav_dropout.",
+            "Unknown fault kind 'gnss_spoof'; known: gnss_loss, gnss_degraded, gnss_jump, heading_loss, "
+            "nav_dropout, thruster_loss, azimuth_stuck, thrust_reduced, lidar_silence.",
+        ),
+        (
+            AddFault(vessel=V, kind="thruster_loss", params={"pod": 2.0}),
+            "Fault 'thruster_loss': pod input should be less than or equal to 1.",
+        ),
+        (
+            AddFault(vessel=V, kind="thrust_reduced", params={"factor": 1.5}),
+            "Fault 'thrust_reduced': factor input should be less than 1.",
         ),
         (AddFault(vessel=V, kind="gnss_jump", params={"north_m": 3.0}), "Fault 'gnss_jump': east_m field required."),
         (

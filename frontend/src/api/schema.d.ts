@@ -1198,7 +1198,8 @@ export interface components {
          * FaultCreate
          * @description A fault to inject: the kind's own fields (numbers) beside these, e.g. `"north_m": 3` for
          *     `gnss_jump`. Kinds: gnss_loss, gnss_degraded {sigma_m}, gnss_jump {north_m, east_m},
-         *     heading_loss, nav_dropout.
+         *     heading_loss, nav_dropout, thruster_loss {pod}, azimuth_stuck {pod}, thrust_reduced {factor,
+         *     pod?}, lidar_silence (pod 0 is the fore thruster, 1 the aft).
          */
         FaultCreate: ({
             /**
@@ -1260,6 +1261,47 @@ export interface components {
             duration_s?: unknown;
             /** @constant */
             kind: "nav_dropout";
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** @constant */
+            kind: "thruster_loss";
+            /**
+             * Pod
+             * @description 0 the fore thruster, 1 the aft
+             */
+            pod: number;
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** @constant */
+            kind: "azimuth_stuck";
+            /**
+             * Pod
+             * @description 0 the fore thruster, 1 the aft
+             */
+            pod: number;
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /**
+             * Factor
+             * @description the share of the commanded force delivered
+             */
+            factor: number;
+            /** @constant */
+            kind: "thrust_reduced";
+            /** Pod */
+            pod?: number | null;
+            start_t?: unknown;
+            vessel?: unknown;
+        } | {
+            duration_s?: unknown;
+            /** @constant */
+            kind: "lidar_silence";
             start_t?: unknown;
             vessel?: unknown;
         });

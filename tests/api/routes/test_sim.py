@@ -237,7 +237,13 @@ def test_a_fault_is_injected_listed_and_deleted(client, operator, observer):
         (
             {"vessel": "milliampere", "kind": "gps_spoof"},
             422,
-            "Unknown fault kind 'gps_spoof'; known: gnss_loss, gnss_degraded, gnss_jump, heading_loss, nav_dropout.",
+            "Unknown fault kind 'gps_spoof'; known: gnss_loss, gnss_degraded, gnss_jump, heading_loss, nav_dropout, "
+            "thruster_loss, azimuth_stuck, thrust_reduced, lidar_silence.",
+        ),
+        (
+            {"vessel": "milliampere", "kind": "thruster_loss", "pod": 0.5},
+            422,
+            "Fault 'thruster_loss': pod input should be a valid integer, got a number with a fractional part.",
         ),
         (
             {"vessel": "milliampere", "kind": "gnss_jump", "north_m": 3},
