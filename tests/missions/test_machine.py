@@ -133,7 +133,9 @@ def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
     """Transit1 refuses until its plan is in (Paper H's join): Undock stays, holding the undock pose,
     past its own timeout, which stopped counting when it arrived (the planner's deadline bounds the wait)."""
     release, plan = threading.Event(), FakeTransit(ravnkloa)
-    vessel = kinematic(transit=lambda request: release.wait(10.0) and plan(request))
+    # The plan is held for the whole run below (400 s of sim time, about 1 s of wall time alone, more in
+    # a loaded suite); the wall bound only keeps a broken run from hanging its worker thread.
+    vessel = kinematic(transit=lambda request: release.wait(60.0) and plan(request))
     vessel.mission.ctx.lockstep = False  # real time: the plan is in when it is done, not at a set instant
     events = []
     vessel.mission.listeners.append(lambda _mission, event: events.append(event.message))
