@@ -12,10 +12,10 @@ Brattøra's open water holds (510 m), so compare the ratio, not the watt-hours.
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
+from bench.transit import load_line
 from maps import load_map
 from planners.transit import TransitProblem, plan_transit
 from tests.utils.tracking import track
@@ -27,7 +27,7 @@ PAPER_F_WH = {"ignorant": 170.0, "aware": 164.0}
 
 def main() -> None:
     brattora = load_map("brattora")
-    print(f"load average {' '.join(f'{load:.2f}' for load in os.getloadavg())} on {os.cpu_count()} cores")
+    print(load_line())
     tracked = {}
     for name, planned_wind in (("aware", WIND_NE), ("ignorant", (0.0, 0.0))):
         result = plan_transit(TransitProblem(brattora, START, GOAL, wind_ne=planned_wind))

@@ -17,6 +17,7 @@ import math
 import os
 import re
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -36,28 +37,49 @@ def _problem(leg) -> TransitProblem:
     return TransitProblem(load_map("brattora"), start, goal)
 
 
+@dataclass(frozen=True)
+class Timed:
+    """A problem planned twice: the first plan's wall s (with any solver build), the second's wall and
+    CPU s, its Ipopt iterations (-1 if the planner did not say) and its result."""
+
+    first_s: float
+    wall_s: float
+    cpu_s: float
+    iterations: int
+    result: PlanResult
+
+
+def planned_twice(problem: TransitProblem, pipeline: Pipeline = Pipeline.PAPER_F) -> Timed:
+    started = time.perf_counter()
+    plan_transit(problem, deadline_s=DEADLINE_S, pipeline=pipeline)
+    first = time.perf_counter() - started
+    messages: list[str] = []
+    wall, cpu = time.perf_counter(), time.process_time()
+    result = plan_transit(problem, deadline_s=DEADLINE_S, pipeline=pipeline, on_progress=messages.append)
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    found = re.search(r"(\d+) iterations", " ".join(messages))  # planner's "stage 2 ... in s, n iterations"
+    return Timed(first, wall, cpu, int(found.group(1)) if found else -1, result)
+
+
+def load_line() -> str:
+    """The machine's load, printed above every timing table (figures from a shared machine swing with it)."""
+    return f"load average {' '.join(f'{load:.2f}' for load in os.getloadavg())} on {os.cpu_count()} cores"
+
+
 def measure() -> list[tuple[str, str, float, float, int, PlanResult]]:
     """(leg, pipeline, first plan's wall s, second plan's CPU s, its Ipopt iterations, its result) per leg
     and pipeline."""
     rows = []
     for pipeline in Pipeline:
         for name, leg in LEGS.items():
-            started = time.monotonic()
-            plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline)
-            first = time.monotonic() - started
-            messages = []
-            cpu = time.process_time()
-            result = plan_transit(_problem(leg), deadline_s=DEADLINE_S, pipeline=pipeline, on_progress=messages.append)
-            cpu = time.process_time() - cpu
-            found = re.search(r"(\d+) iterations", " ".join(messages))  # planner's "stage 2 ... in s, n iterations"
-            iterations = int(found.group(1)) if found else -1
-            rows.append((name, pipeline.value, first, cpu, iterations, result))
+            t = planned_twice(_problem(leg), pipeline)
+            rows.append((name, pipeline.value, t.first_s, t.cpu_s, t.iterations, t.result))
     return rows
 
 
 def main() -> None:
     rows = measure()
-    print(f"load average {' '.join(f'{load:.2f}' for load in os.getloadavg())} on {os.cpu_count()} cores")
+    print(load_line())
     print(
         f"{'leg':<10} {'pipeline':<8} {'status':<10} {'search s':>8} {'OCP s':>7} {'total s':>7} {'CPU s':>6} "
         f"{'iters':>5} {'first s':>7} {'energy Wh':>9} {'duration s':>10} {'length m':>8}"

@@ -18,14 +18,12 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
-import re
-import time
 from dataclasses import dataclass
 
 import numpy as np
 import shapely
 
+from bench.transit import DEADLINE_S, Timed, load_line, planned_twice
 from maps import HarbourMap, load_map
 from planners.transit import Pipeline, TransitProblem, plan_transit
 from planners.transit.problem import check_poses
@@ -33,7 +31,6 @@ from planners.types import PlanResult, PlanStatus
 
 LEG_M = (80.0, 600.0)  # issue 20's leg lengths
 WIND_MS = (0.0, 8.0)  # issue 20's wind speeds
-DEADLINE_S = 120.0
 GOALS = {"p50": 2.0, "p95": 5.0, "max": 10.0}  # wall s per leg (issue 20)
 ENERGY_GOAL = 0.02  # Paper F's energy at most 2 % above the baseline's
 
@@ -86,32 +83,25 @@ def random_legs(harbour: HarbourMap, count: int, rng: np.random.Generator) -> li
 @dataclass(frozen=True)
 class Row:
     leg: Leg
-    first_s: float  # wall s of the first plan (with any solver build)
-    wall_s: float  # of the second
-    cpu_s: float
-    iterations: int
-    result: PlanResult
+    timed: Timed  # Paper F's pipeline, planned twice
     baseline: PlanResult | None  # the cold start's
 
 
 def measure(leg: Leg, baseline: bool) -> Row:
-    started = time.perf_counter()
-    plan_transit(leg.problem(), deadline_s=DEADLINE_S)
-    first = time.perf_counter() - started
-    messages: list[str] = []
-    wall, cpu = time.perf_counter(), time.process_time()
-    result = plan_transit(leg.problem(), deadline_s=DEADLINE_S, on_progress=messages.append)
-    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-    found = re.search(r"(\d+) iterations", " ".join(messages))  # the planner's "stage 2 ..., n iterations"
+    timed = planned_twice(leg.problem())
     cold = plan_transit(leg.problem(), deadline_s=DEADLINE_S, pipeline=Pipeline.COLD) if baseline else None
-    return Row(leg, first, wall, cpu, int(found.group(1)) if found else -1, result, cold)
+    return Row(leg, timed, cold)
 
 
 def energy_excess(row: Row) -> float:
     """Paper F's energy over the cold start's, as a fraction (NaN without both)."""
-    if row.baseline is None or row.baseline.status is not PlanStatus.EXACT or row.result.status is not PlanStatus.EXACT:
+    if (
+        row.baseline is None
+        or row.baseline.status is not PlanStatus.EXACT
+        or row.timed.result.status is not PlanStatus.EXACT
+    ):
         return math.nan
-    return row.result.energy_wh / row.baseline.energy_wh - 1.0
+    return row.timed.result.energy_wh / row.baseline.energy_wh - 1.0
 
 
 def _percent(fraction: float) -> str:
@@ -120,11 +110,11 @@ def _percent(fraction: float) -> str:
 
 def summary(rows: list[Row]) -> list[str]:
     """p50/p95/max of wall and CPU seconds and iterations, the goals, the failures."""
-    wall = np.array([r.wall_s for r in rows])
-    cpu = np.array([r.cpu_s for r in rows])
-    iterations = np.array([r.iterations for r in rows])
+    wall = np.array([r.timed.wall_s for r in rows])
+    cpu = np.array([r.timed.cpu_s for r in rows])
+    iterations = np.array([r.timed.iterations for r in rows])
     excess = np.array([energy_excess(r) for r in rows])
-    failed = [r for r in rows if r.result.status is not PlanStatus.EXACT]
+    failed = [r for r in rows if r.timed.result.status is not PlanStatus.EXACT]
     lines = [
         f"{len(rows)} legs: wall p50 {np.percentile(wall, 50):.2f} s  p95 {np.percentile(wall, 95):.2f} s  "
         f"max {wall.max():.2f} s | CPU p50 {np.percentile(cpu, 50):.2f}  p95 {np.percentile(cpu, 95):.2f}  "
@@ -135,7 +125,7 @@ def summary(rows: list[Row]) -> list[str]:
             for k, v in GOALS.items()
         ),
         f"failures and timeouts: {len(failed)}"
-        + "".join(f"\n  {r.leg}: {r.result.status.value}, {r.result.message}" for r in failed),
+        + "".join(f"\n  {r.leg}: {r.timed.result.status.value}, {r.timed.result.message}" for r in failed),
     ]
     if np.isfinite(excess).any():
         worst = int(np.nanargmax(excess))
@@ -158,15 +148,16 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     legs = random_legs(load_map("brattora"), args.brattora, rng) + random_legs(load_map("ravnkloa"), args.ravnkloa, rng)
-    print(f"load average {' '.join(f'{load:.2f}' for load in os.getloadavg())} on {os.cpu_count()} cores")
+    print(load_line())
     print(f"{'map':<9} {'leg':<66} {'status':<9} {'wall s':>6} {'CPU s':>6} {'iters':>5} {'first s':>7} {'vs cold':>7}")
     rows = []
     for leg in legs:
         row = measure(leg, baseline=not args.no_baseline)
         rows.append(row)
+        t = row.timed
         print(
-            f"{leg.harbour.id:<9} {leg!s:<66} {row.result.status.value:<9} {row.wall_s:6.2f} {row.cpu_s:6.2f} "
-            f"{row.iterations:5d} {row.first_s:7.2f} {_percent(energy_excess(row)):>7}",
+            f"{leg.harbour.id:<9} {leg!s:<66} {t.result.status.value:<9} {t.wall_s:6.2f} {t.cpu_s:6.2f} "
+            f"{t.iterations:5d} {t.first_s:7.2f} {_percent(energy_excess(row)):>7}",
             flush=True,
         )
     for harbour in dict.fromkeys(r.leg.harbour.id for r in rows):
