@@ -16,15 +16,14 @@ vessel's event log says so. Ctrl-C (or SIGTERM) stops them all.
 from __future__ import annotations
 
 import logging
-import signal
 import sys
-import threading
 
 from backend.core.config import LOG_FORMAT, Settings
 from backend.supervisor import Child, Supervisor
 from bus import keys
 from bus.events import EventLog
 from bus.messages import Clock, EventLevel
+from bus.process import stop_on_signals
 from bus.session import Bus, BusConfig
 
 SOURCE = "supervisor"
@@ -72,9 +71,7 @@ def main() -> int:
         f"  Observer token:  {settings.observer_token}\n",
         flush=True,
     )
-    stop = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    stop = stop_on_signals()
     router = BusConfig(mode="router", listen=bus_config.listen, connect=bus_config.connect)
     with Bus(router) as bus:
         clock = Clock(t=0.0, time_scale=settings.time_scale, running=False)

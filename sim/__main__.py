@@ -15,12 +15,11 @@ import argparse
 import logging
 import math
 import os
-import signal
-import threading
 
 import numpy as np
 
 from bus.keys import DEFAULT_VESSEL
+from bus.process import stop_on_signals, wait_until
 from bus.session import Bus, BusConfig
 from maps.harbour import HarbourMap
 from maps.loader import MapNotFound, load_map
@@ -66,9 +65,7 @@ def main() -> None:
     args = parser.parse_args()
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 
-    stop = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    stop = stop_on_signals()
     try:
         harbour = load_map(args.map)
     except MapNotFound as error:
@@ -87,7 +84,7 @@ def main() -> None:
         )
         simulator.start()
         logging.info("Simulating %s in %s at time scale %s", ", ".join(vessels), args.map, args.time_scale)
-        stop.wait()
+        wait_until(stop)
         simulator.stop()
 
 

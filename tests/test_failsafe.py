@@ -282,7 +282,14 @@ def test_ten_plan_requests_while_a_crossing_runs(tmp_path):
 def test_children_stop_when_the_supervisor_is_killed(tmp_path):
     """A `kill -9` of the supervisor must not leave the vessel side running on unsupervised."""
     with ferry(tmp_path) as f:
-        pids = [f.pid(m) for m in ("sim", "control", "backend.serve")]
+        pids = {m: f.pid(m) for m in ("sim", "control", "navigation", "backend.serve")}
         f.process.kill()
         f.process.wait(timeout=5)
-        wait_for(lambda: not any(running(pid) for pid in pids), timeout_s=15, what="the children gone")
+
+        def still_running() -> list[str]:
+            return [module for module, pid in pids.items() if running(pid)]
+
+        deadline = time.monotonic() + 15
+        while still_running() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert still_running() == [], "these still run 15 s after the supervisor died"
