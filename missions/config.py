@@ -157,3 +157,8 @@ scans (1 s at the VLP-16's 10 Hz, Paper G Table 1): a rain cell at 4 % a scan do
 PERCEIVED_PERIOD_S = 0.5
 """Choice: the runner says what its perception keeps (`ferry/{vessel}/lidar/obstacles`) twice a second, as
 the console shows raw scans (backend.telemetry.LIDAR_EVERY)."""
+
+ODOMETER_STEP_M = 0.5
+"""Choice: a mission's distance sailed (missions.metrics) counts in steps of at least this, from the
+last point counted: the navigation estimate's jitter while the vessel holds station would otherwise
+add up as distance (12 m in two minutes of holding while a plan was made, in the deployment test)."""
