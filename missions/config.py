@@ -55,6 +55,11 @@ PLANNER_GRACE_S = 5.0
 """Choice: wall seconds past its deadline after which a planner that has not answered is taken
 to have hung, and its result as a timeout."""
 
+TRANSIT_BUILD_ALLOWANCE_S = 60.0
+"""Choice: wall seconds a transit plan may also spend building its solvers before it is taken to have
+hung: the planner does not count a first plan's build against its deadline (planners.transit.planner),
+and the largest size class's two builds took 27 s on a loaded two-core machine."""
+
 TRANSIT_RETRIES = 1
 """Choice: a transit plan that timed out or crashed is asked for once more before the mission fails;
 an infeasible or invalid one is not (the same query gives the same answer)."""

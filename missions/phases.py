@@ -365,7 +365,8 @@ class PlanTransit(Phase):
         self.attempts += 1
         plan, request = ctx.planners.transit, self.request
         assert request is not None  # made at entry
-        self.job = ctx.worker.submit("transit", lambda: plan(request), ctx.now, request.deadline_s)
+        wall_s = request.deadline_s + config.TRANSIT_BUILD_ALLOWANCE_S
+        self.job = ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s)
 
     def _update(self, ctx: Context) -> Step:
         assert self.job is not None  # submitted at entry

@@ -546,12 +546,19 @@ class TransitPlanCreate(Schema):
         "the map's transit_clearance_m, else Paper F's 10 m",
     )
     time_budget_s: Number = Field(
-        60.0, gt=0.0, le=600.0, description="wall-clock budget; a plan not done by then has status 'timeout'"
+        60.0,
+        gt=0.0,
+        le=600.0,
+        description="wall-clock budget for planning (a first plan's solver build, stages.build_s, comes on top); "
+        "a plan not done by then has status 'timeout'",
     )
 
 
 class PlanStages(Schema):
     search_s: float = Field(description="stage 1, the warm-start search, wall s")
+    build_s: float = Field(
+        default=0.0, description="building stage 2's solvers on their first plan, wall s (not counted in the deadline)"
+    )
     ocp_s: float = Field(description="stage 2, the optimisation, wall s")
 
 

@@ -128,3 +128,7 @@ PAPER_C_ACCEPTANCE_M = 10.0  # R_acc, radius of acceptance of the circular-arc c
 PAPER_C_RK4_STEPS = 1  # K_ocp, RK4 steps per shooting interval
 ARC_SAMPLE_M = 0.5
 """Choice: spacing of the dense polyline the Paper C path's arc-length parametrisation is read from."""
+
+BUILD_SHOWN_S = 0.1
+"""Choice: a solver build at least this long is named in the plan's progress (a shorter one was a
+lookup of solvers built before)."""

@@ -2,6 +2,11 @@
 
     plan_transit(problem, *, deadline_s=inf, on_progress=None, pipeline=Pipeline.PAPER_F) -> PlanResult
 
+The deadline is for planning, not for building: a size class's solvers are built on their first plan
+(seconds of CPU each, planners.transit.ocp), and that time extends the deadline, so a plan asked for
+before its solvers exist waits for them instead of timing out because of them (issue 20). The result's
+solve_times say it: search_s, build_s and ocp_s (the solve alone).
+
 Pipelines, one code path with the stage-1 guess and the transcription as the differences:
     PAPER_F   hybrid A* warm start (straightened in its corridor), collocation, free final time (Paper F),
               solved on a coarse grid first and then on the full one (config.COARSE_FACTOR)
@@ -25,6 +30,7 @@ import numpy as np
 
 from planners.transit.clearance import clearance_raster
 from planners.transit.config import (
+    BUILD_SHOWN_S,
     COARSE_FACTOR,
     COLD,
     COLLOCATION_DEGREE,
@@ -37,7 +43,7 @@ from planners.transit.config import (
     WARM,
 )
 from planners.transit.corridor import corridor, half_planes
-from planners.transit.ocp import OCPInput, sample_solution, transit_ocp
+from planners.transit.ocp import OCPInput, TransitOCP, sample_solution, transit_ocp
 from planners.transit.paper_c import paper_c_guess
 from planners.transit.problem import TransitProblem, check_poses
 from planners.transit.search import hybrid_a_star
@@ -99,7 +105,9 @@ def plan_transit(
             if outcome == "timeout"
             else f"No route keeps {problem.clearance_m:g} m from land between the start and the goal."
         )
-        return PlanResult(status, None, message=sentence, solve_times={"search_s": search_s, "ocp_s": 0.0})
+        return PlanResult(
+            status, None, message=sentence, solve_times={"search_s": search_s, "build_s": 0.0, "ocp_s": 0.0}
+        )
     assert guess is not None  # found
     t_guess, x_guess, tau_guess = ramped(*guess)
     tf_guess = float(t_guess[-1])
@@ -122,16 +130,21 @@ def plan_transit(
     )
     method = MultipleShooting(PAPER_C_RK4_STEPS) if pipeline is Pipeline.PAPER_C else Collocation(COLLOCATION_DEGREE)
     progress(f"stage 2, {type(method).__name__} OCP")
+    building = time.monotonic()
+    solvers = _solvers(pipeline, method, N)
+    build_s = time.monotonic() - building
+    deadline += build_s
     if pipeline is Pipeline.PAPER_F:
-        out, iterations = _coarse_to_fine(ocp_input, deadline)
+        coarse_ocp, fine_ocp = solvers
+        out, iterations = _coarse_to_fine(ocp_input, coarse_ocp, fine_ocp, deadline)
     else:
         if pipeline is Pipeline.COLD:  # no guess: every variable where CasADi puts one without, at zero (t_f at t_f*)
             X_guess, U_guess = np.zeros_like(X_guess), np.zeros_like(U_guess)
-        ocp = transit_ocp(N, method, WARM if pipeline is Pipeline.PAPER_C else COLD)
-        out = ocp.solve(_guessing(ocp_input, X_guess, U_guess, tf_guess), deadline)
+        out = solvers[0].solve(_guessing(ocp_input, X_guess, U_guess, tf_guess), deadline)
         iterations = f"{out.iterations} iterations"
-    times = {"search_s": search_s, "ocp_s": time.monotonic() - started - search_s}
-    progress(f"stage 2 {OUTCOMES[out.status]} in {times['ocp_s']:.2f} s, {iterations}")
+    times = {"search_s": search_s, "build_s": build_s, "ocp_s": time.monotonic() - building - build_s}
+    built = f" after {build_s:.2f} s building its solvers" if build_s >= BUILD_SHOWN_S else ""
+    progress(f"stage 2 {OUTCOMES[out.status]} in {times['ocp_s']:.2f} s{built}, {iterations}")
     if out.status is not PlanStatus.EXACT:
         sentence = (
             "The optimisation ran out of time."
@@ -145,7 +158,15 @@ def plan_transit(
     )
 
 
-def _coarse_to_fine(fine: OCPInput, deadline: float):
+def _solvers(pipeline: Pipeline, method: Collocation | MultipleShooting, N: int) -> tuple[TransitOCP, ...]:
+    """The stage-2 solvers a pipeline needs for N intervals, built on their first use: Paper F's coarse
+    and fine ones, or the one OCP of the others."""
+    if pipeline is Pipeline.PAPER_F:
+        return transit_ocp(N // COARSE_FACTOR, method, FROM_PATH), transit_ocp(N, method, WARM)
+    return (transit_ocp(N, method, WARM if pipeline is Pipeline.PAPER_C else COLD),)
+
+
+def _coarse_to_fine(fine: OCPInput, coarse_ocp: TransitOCP, ocp: TransitOCP, deadline: float):
     """Paper F's stage 2 solved twice: on every COARSE_FACTOR-th interval boundary from the straightened
     search path (its corridor regions the same), then on the full grid from that solution, sampled
     along its collocation polynomials, with Paper F's mu_init; if that has not converged in
@@ -156,13 +177,10 @@ def _coarse_to_fine(fine: OCPInput, deadline: float):
         fine.X_guess[:, every], tuple(a[:, every] for a in fine.half_planes), fine.tf_guess * COARSE_FACTOR / N
     )
     coarse = dataclasses.replace(fine, half_planes=tuple(a[:, every] for a in fine.half_planes))
-    out = transit_ocp(N // COARSE_FACTOR, method, FROM_PATH).solve(
-        _guessing(coarse, X_path, U_path, fine.tf_guess), deadline
-    )
+    out = coarse_ocp.solve(_guessing(coarse, X_path, U_path, fine.tf_guess), deadline)
     if out.status is not PlanStatus.EXACT:
         return out, f"{out.iterations} iterations on the coarse grid"
     X, U = resample(*sample_solution(out, method, out.tf / (N * 4)), N)
-    ocp = transit_ocp(N, method, WARM)
     refined = ocp.solve(_guessing(fine, X, U, out.tf), deadline, FINE_MAX_ITERATIONS)
     iterations = out.iterations + refined.iterations
     if refined.status is PlanStatus.TIMEOUT and time.monotonic() < deadline:  # the iteration cap, not the deadline

@@ -58,6 +58,7 @@ def test_a_transit_plan_that_times_out_is_asked_for_once_more_then_fails(ravnklo
 def test_a_planner_that_never_answers_times_out_and_never_hangs(ravnkloa, harness_factory, monkeypatch):
     monkeypatch.setattr(config, "TRANSIT_RETRIES", 0)
     monkeypatch.setattr(config, "TRANSIT_DEADLINE_S", 0.2)
+    monkeypatch.setattr(config, "TRANSIT_BUILD_ALLOWANCE_S", 0.0)
     monkeypatch.setattr("missions.planning.PLANNER_GRACE_S", 0.3)
 
     def hung(request):

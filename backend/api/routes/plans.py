@@ -54,14 +54,16 @@ async def plan_transit_leg(body: TransitPlanCreate, _role: CurrentObserver, serv
 
 def _public(result: PlanResult) -> TransitPlanPublic:
     times = result.solve_times
-    stages = PlanStages(search_s=times.get("search_s", 0.0), ocp_s=times.get("ocp_s", 0.0))
+    stages = PlanStages(
+        search_s=times.get("search_s", 0.0), build_s=times.get("build_s", 0.0), ocp_s=times.get("ocp_s", 0.0)
+    )
     trajectory = result.trajectory if result else None
     return TransitPlanPublic(
         points=trajectory_points(trajectory),
         duration_s=trajectory.duration_s if trajectory else 0.0,
         energy_wh=result.energy_wh if trajectory else 0.0,
         length_m=trajectory.length_m if trajectory else 0.0,
-        solve_time_s=stages.search_s + stages.ocp_s,
+        solve_time_s=stages.search_s + stages.build_s + stages.ocp_s,
         status=result.status.value,
         stages=stages,
     )

@@ -1762,6 +1762,12 @@ export interface components {
         /** PlanStages */
         PlanStages: {
             /**
+             * Build S
+             * @description building stage 2's solvers on their first plan, wall s (not counted in the deadline)
+             * @default 0
+             */
+            build_s?: number;
+            /**
              * Ocp S
              * @description stage 2, the optimisation, wall s
              */
@@ -2296,7 +2302,7 @@ export interface components {
             start: components["schemas"]["Pose"];
             /**
              * Time Budget S
-             * @description wall-clock budget; a plan not done by then has status 'timeout'
+             * @description wall-clock budget for planning (a first plan's solver build, stages.build_s, comes on top); a plan not done by then has status 'timeout'
              * @default 60
              */
             time_budget_s?: number;

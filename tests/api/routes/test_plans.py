@@ -31,7 +31,8 @@ def test_plan_transit(client, observer):
     assert last["t"] == pytest.approx(plan["duration_s"])
     assert 95.0 < plan["length_m"] < 110.0 and 3.0 < plan["energy_wh"] < 15.0
     assert all(0.0 <= p["heading_deg"] < 360.0 for p in plan["points"])
-    assert plan["solve_time_s"] == pytest.approx(plan["stages"]["search_s"] + plan["stages"]["ocp_s"])
+    stages = plan["stages"]
+    assert plan["solve_time_s"] == pytest.approx(stages["search_s"] + stages["build_s"] + stages["ocp_s"])
 
 
 @pytest.mark.parametrize(

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from maps import load_map
-from planners.transit import TransitProblem, plan_transit
+from planners.transit import TransitProblem, plan_transit, planner
 from planners.transit.clearance import distance_to_obstacles
 from planners.transit.config import BOUNDS, CLEARANCE_M
 from planners.types import PlanStatus
@@ -61,7 +61,9 @@ def test_paper_h_legs_report_energy_and_stage_times(paper_h_plans):
         # Steady cruise at 1.5 m/s costs ~500 W, so ~520 m costs ~50 Wh (Paper F: 52 Wh); slower is cheaper.
         assert 20.0 < result.energy_wh < 60.0
         assert result.energy_wh == pytest.approx(result.trajectory.energy_wh)
-        assert set(result.solve_times) == {"search_s", "ocp_s"} and all(s > 0 for s in result.solve_times.values())
+        times = result.solve_times
+        assert set(times) == {"search_s", "build_s", "ocp_s"} and times["search_s"] > 0 and times["ocp_s"] > 0
+        assert times["build_s"] >= 0  # a size class's first plan builds its solvers, a later one finds them
 
 
 def test_wind_aware_plan_costs_no_more_in_the_crosswind(crosswind_plans):
@@ -92,6 +94,22 @@ def test_time_budget_is_honoured(paper_h_plans):
     result = plan_transit(problem((REORIENT, TRANSIT_2)), deadline_s=2.0)
     assert result.status is PlanStatus.TIMEOUT and not result
     assert time.monotonic() - started < 3.0
+
+
+def test_a_solver_build_does_not_count_against_the_deadline(paper_h_plans, monkeypatch):
+    """A size class's first plan builds its solvers: the plan waits for them and is not timed out
+    because of them (issue 20). Here each build takes 1000 s of a monotonic clock moved on by it."""
+    real_monotonic, build, skipped = time.monotonic, planner.transit_ocp, [0.0]
+
+    def slow_build(*key):
+        skipped[0] += 1000.0
+        return build(*key)
+
+    monkeypatch.setattr(time, "monotonic", lambda: real_monotonic() + skipped[0])
+    monkeypatch.setattr(planner, "transit_ocp", slow_build)
+    result = plan_transit(problem(PAPER_H_LEGS["transit_2"]), deadline_s=60.0)
+    assert result.status is PlanStatus.EXACT, result.message
+    assert result.solve_times["build_s"] >= 2000.0 > result.solve_times["ocp_s"]
 
 
 def test_unreachable_goal_is_infeasible_at_once():
