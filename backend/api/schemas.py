@@ -157,7 +157,9 @@ class Health(Schema):
     )
     vessels: list[VesselHealth] = Field(default_factory=list, description="per vessel: navigation and components")
     planners_ready: bool = Field(
-        default=True, description="true once the planners can take a plan without first building"
+        default=True,
+        description="true while the planners take plans; the solvers are not built ahead yet, so a size class's "
+        "first plan builds them, and waits for that (stages.build_s) rather than timing out",
     )
     link_limits: LinkLimits = Field(
         default_factory=lambda: LinkLimits(max_rtt_s=MANUAL_MAX_RTT_S, max_telemetry_age_s=MANUAL_MAX_TELEMETRY_AGE_S),

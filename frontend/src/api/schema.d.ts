@@ -1352,7 +1352,7 @@ export interface components {
             map: string;
             /**
              * Planners Ready
-             * @description true once the planners can take a plan without first building
+             * @description true while the planners take plans; the solvers are not built ahead yet, so a size class's first plan builds them, and waits for that (stages.build_s) rather than timing out
              * @default true
              */
             planners_ready?: boolean;
