@@ -20,6 +20,7 @@ from backend.alarms import Alarm, Alarms
 from backend.api.messages import EventMessage
 from backend.api.schemas import ComponentPublic, VesselHealth, VesselState
 from backend.archive import MissionArchive
+from backend.authority import CommandAuthority
 from backend.broadcast import Broadcaster
 from backend.core.config import HEALTH_PUBLISH_S, PLAN_MAX_WAITING, PLAN_WORKERS, SAFE_MODE_ACK_S, Settings
 from backend.db import Database, database_url, now
@@ -74,6 +75,8 @@ class Services:
     """Missions kept in the database and recorded to MCAP, beyond the runner's memory."""
     alarms: Alarms = field(init=False)  # open() makes it, from the database
     """Alarms the operator acknowledges (backend/alarms.py), raised by backend.alarm_sources and the monitors."""
+    authority: CommandAuthority = field(init=False)  # open() makes it, with the settings' lease
+    """Who holds command authority of each vessel (backend/authority.py)."""
     states: dict[str, VesselState] = field(default_factory=dict)
     """The latest public state per vessel, made once per navigation message."""
     retained: dict[str, dict[str, str]] = field(default_factory=dict)
@@ -92,6 +95,7 @@ class Services:
             settings, bus, harbour, Telemetry(bus, settings.vessels), Broadcaster(asyncio.get_running_loop()), db
         )
         bus.subscribe_history(f"{keys.ROOT}/*/event", Event, services._persist)
+        services.authority = CommandAuthority(settings.control_lease_s)
         services.alarms = Alarms(db, services._clock_t)
         services.alarms.listeners.append(services._send_alarm)
         services.runner = MissionRunner(bus, harbour, default_planners(harbour), settings.vessels)

@@ -7,9 +7,10 @@ from collections.abc import Iterable
 from enum import StrEnum
 from typing import Annotated
 
-from fastapi import Depends, HTTPException, Request, status
+from fastapi import Depends, Header, HTTPException, Request, status
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
+from backend.core.config import CLIENT_HEADER
 from backend.services import Services
 
 _bearer = HTTPBearer(auto_error=False, description="An observer token reads; an operator token also commands.")
@@ -93,3 +94,26 @@ VesselDep = Annotated[str, Depends(_known_vessel)]
 """The path's `vessel_id`, a vessel the backend knows of (configured, or heard on the bus)."""
 DrivenVesselDep = Annotated[str, Depends(_driven_vessel)]
 """The path's `vessel_id`, a vessel this backend's mission runner drives (commands go to it)."""
+
+
+ClientDep = Annotated[
+    str | None,
+    Header(
+        alias=CLIENT_HEADER,
+        min_length=1,
+        max_length=64,
+        description="the console or script sending the command (docs/command-authority.md); none: a script",
+    ),
+]
+"""Who sends a command, for command authority: the console's id, or None for a script that sends none."""
+
+
+async def _commanded_vessel(
+    vessel_id: DrivenVesselDep, _role: CurrentOperator, services: ServicesDep, client: ClientDep = None
+) -> str:
+    services.authority.require(vessel_id, client)  # ControlRefused: 409 (api/errors.py)
+    return vessel_id
+
+
+CommandedVesselDep = Annotated[str, Depends(_commanded_vessel)]
+"""The path's `vessel_id`, driven here, commanded by an operator whose client may command it now."""

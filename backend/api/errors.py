@@ -8,6 +8,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from backend.authority import ControlRefused
 from backend.plan_pool import PlannersUnavailable
 from backend.services import SimUnavailable, VesselSideUnavailable
 
@@ -55,6 +56,10 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(VesselSideUnavailable)
     async def _vessel_side_unavailable(_request: Request, exc: Exception) -> JSONResponse:
         return JSONResponse({"detail": str(exc)}, status_code=status.HTTP_503_SERVICE_UNAVAILABLE)
+
+    @app.exception_handler(ControlRefused)
+    async def _control_refused(_request: Request, exc: ControlRefused) -> JSONResponse:
+        return JSONResponse({"detail": str(exc)}, status_code=status.HTTP_409_CONFLICT)
 
     @app.exception_handler(PlannersUnavailable)
     async def _planners_unavailable(_request: Request, exc: PlannersUnavailable) -> JSONResponse:

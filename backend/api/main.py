@@ -16,6 +16,7 @@ from backend.api.middleware import AuditLog, BodyLimit
 from backend.api.routes import (
     alarms,
     audit,
+    control,
     events,
     health,
     maps,
@@ -27,7 +28,7 @@ from backend.api.routes import (
     vessels,
     whoami,
 )
-from backend.core.config import Settings
+from backend.core.config import CLIENT_HEADER, Settings
 from backend.services import Services
 from bus.session import BusConfig
 
@@ -57,7 +58,21 @@ def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastA
     )
     app.state.settings = settings
     api = APIRouter(prefix=API_PREFIX)
-    for module in (health, maps, vessels, missions, plans, sim, traffic, telemetry, events, audit, alarms, whoami):
+    for module in (
+        health,
+        maps,
+        vessels,
+        control,
+        missions,
+        plans,
+        sim,
+        traffic,
+        telemetry,
+        events,
+        audit,
+        alarms,
+        whoami,
+    ):
         api.include_router(module.router)
     app.include_router(api)
     # After the routes, which match first: the rest of /api answers as the API does, not as the console.
@@ -78,7 +93,7 @@ def create_app(settings: Settings, bus_config: BusConfig | None = None) -> FastA
             CORSMiddleware,
             allow_origins=settings.cors_origins,
             allow_methods=["*"],
-            allow_headers=["Authorization", "Content-Type"],
+            allow_headers=["Authorization", "Content-Type", CLIENT_HEADER],
         )
     return app
 

@@ -383,6 +383,29 @@ class AlarmAcknowledge(Schema):
     )
 
 
+class ControlTake(Schema):
+    client: str = Field(min_length=1, max_length=64, description="the console's id, as it sends in X-Ferry-Client")
+    operator: str | None = Field(
+        default=None, min_length=1, max_length=64, description="who operates that console; default 'operator'"
+    )
+    force: Annotated[bool, Field(strict=True)] = Field(
+        default=False, description="take control from another client that holds it"
+    )
+
+
+class ControlHolder(Schema):
+    client: str
+    operator: str
+
+
+class ControlPublic(Schema):
+    vessel: str
+    holder: ControlHolder | None = Field(description="who may command the vessel; null: anyone with an operator token")
+    since: AwareDatetime | None = Field(description="wall-clock time the holder took control, UTC")
+    lease_s: float = Field(description="wall s the holder's control lasts unrenewed (POST again to renew)")
+    expires_in_s: float | None = Field(description="wall s until the holder's lease lapses unless renewed")
+
+
 class WhoAmIPublic(Schema):
     role: Literal["operator", "observer"] = Field(description="an observer reads; an operator also commands")
 

@@ -14,6 +14,14 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 from bus.keys import DEFAULT_VESSEL
 from bus.messages import TimeScale
 
+CONTROL_LEASE_S = 10.0
+"""Choice (issue 22): command authority lapses this long (wall s) after its holder last renewed it: a
+console renews every 3 s (frontend/src/config.ts CONTROL_RENEW_MS), so two lost renewals in a row
+keep it, and a closed or crashed console frees the vessel within ten seconds."""
+
+CLIENT_HEADER = "X-Ferry-Client"
+"""The request header naming the console (or script) that sends a command, for command authority."""
+
 
 class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="FERRY_", extra="ignore")
@@ -33,6 +41,8 @@ class Settings(BaseSettings):
     """The 3D view's port; 0 turns the view off."""
     vessels: list[str] = [DEFAULT_VESSEL]
     log_level: Literal["debug", "info", "warning", "error"] = "info"
+    control_lease_s: float = Field(default=CONTROL_LEASE_S, gt=0)
+    """Wall seconds command authority lasts unrenewed (CONTROL_LEASE_S; shorter in tests)."""
 
     @field_validator("time_scale", mode="before")
     @classmethod

@@ -4,12 +4,12 @@ start it, abort it, read it. Every refusal is one sentence; a refused command ch
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import Annotated, Any
 
-from fastapi import APIRouter, HTTPException, status
+from fastapi import APIRouter, Depends, HTTPException, status
 from fastapi.responses import FileResponse
 
-from backend.api.deps import CurrentObserver, CurrentOperator, ServicesDep
+from backend.api.deps import ClientDep, CurrentObserver, CurrentOperator, Role, ServicesDep
 from backend.api.schemas import MissionCreate, MissionPublic, MissionsPublic, Pose
 from backend.views import mission_public
 from missions.mission import Mission
@@ -42,9 +42,12 @@ def _mission(runner: MissionRunner, mission_id: str) -> Mission:
     status_code=status.HTTP_201_CREATED,
     responses={404: {"description": "Unknown vessel"}, 422: {"description": "Poses or berth unusable"}},
 )
-def create_mission(body: MissionCreate, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
+def create_mission(
+    body: MissionCreate, services: ServicesDep, _role: CurrentOperator, client: ClientDep = None
+) -> MissionPublic:
     """A crossing (Paper H: undock, transit, dock) or a waypoint mission, in state Ready."""
     runner = services.runner
+    services.authority.require(body.vessel, client)  # ControlRefused: 409 (api/errors.py)
     try:
         if body.kind == "waypoints":
             assert body.waypoints is not None  # MissionCreate's validator
@@ -100,19 +103,32 @@ def get_recording(mission_id: str, services: ServicesDep, _role: CurrentObserver
     return FileResponse(path, media_type="application/octet-stream", filename=f"mission-{mission_id}.mcap")
 
 
+async def _mission_commander(
+    mission_id: str, services: ServicesDep, role: CurrentOperator, client: ClientDep = None
+) -> Role:
+    """An operator whose client may command the mission's vessel now (an unknown mission: 404 later)."""
+    mission = services.runner.mission(mission_id)
+    if mission is not None:
+        services.authority.require(mission.vessel, client)  # ControlRefused: 409 (api/errors.py)
+    return role
+
+
+MissionCommander = Annotated[Role, Depends(_mission_commander)]
+
+
 @router.post(
     "/{mission_id}/start",
     response_model=MissionPublic,
     responses={**NOT_FOUND, 409: {"description": "Not startable now; the detail says why"}},
 )
-def start_mission(mission_id: str, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
+def start_mission(mission_id: str, services: ServicesDep, _role: MissionCommander) -> MissionPublic:
     return _command(services.runner, mission_id, services.runner.start)
 
 
 @router.post(
     "/{mission_id}/abort", response_model=MissionPublic, responses={**NOT_FOUND, 409: {"description": "Already ended"}}
 )
-def abort_mission(mission_id: str, services: ServicesDep, _role: CurrentOperator) -> MissionPublic:
+def abort_mission(mission_id: str, services: ServicesDep, _role: MissionCommander) -> MissionPublic:
     """The mission fails with 'Aborted by the operator.'; the vessel stops and holds position (idle)."""
     return _command(services.runner, mission_id, services.runner.abort)
 

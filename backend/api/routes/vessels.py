@@ -4,7 +4,14 @@ import time
 
 from fastapi import APIRouter, HTTPException, status
 
-from backend.api.deps import CurrentObserver, CurrentOperator, DrivenVesselDep, ServicesDep, VesselDep
+from backend.api.deps import (
+    CommandedVesselDep,
+    CurrentObserver,
+    CurrentOperator,
+    DrivenVesselDep,
+    ServicesDep,
+    VesselDep,
+)
 from backend.api.schemas import ManualCommandRequest, SafeModeRequest, VesselModePublic, VesselState
 from backend.core.config import MANUAL_MAX_RTT_S, MANUAL_MAX_TELEMETRY_AGE_S
 from backend.services import Services
@@ -78,13 +85,11 @@ def safe_mode(
     response_model=VesselModePublic,
     responses={
         404: {"description": "Unknown vessel"},
-        409: {"description": "Not in safe mode, or the sender's link is too poor to steer by"},
+        409: {"description": "Not in safe mode, another client holds control, or the link is too poor to steer by"},
         503: {"description": "The DP node is not heard, so the command would not reach the thrusters"},
     },
 )
-def manual(
-    _role: CurrentOperator, vessel_id: DrivenVesselDep, body: ManualCommandRequest, services: ServicesDep
-) -> VesselModePublic:
+def manual(vessel_id: CommandedVesselDep, body: ManualCommandRequest, services: ServicesDep) -> VesselModePublic:
     """A dead-man command: it acts for hold_s seconds of vessel time, then the thrusters idle. One
     that thrusts is refused (409) when the sender's link, as it measured it, is too poor to steer by
     (GET /health `link_limits`); a stop never is. A script that leaves the figures out is not checked."""
@@ -117,9 +122,12 @@ def _link_refusal(body: ManualCommandRequest) -> str | None:
 @router.post(
     "/{vessel_id}/rearm",
     response_model=VesselModePublic,
-    responses={404: {"description": "Unknown vessel"}, 409: {"description": "Not in safe mode"}},
+    responses={
+        404: {"description": "Unknown vessel"},
+        409: {"description": "Not in safe mode, or another client holds control"},
+    },
 )
-def rearm(_role: CurrentOperator, vessel_id: DrivenVesselDep, services: ServicesDep) -> VesselModePublic:
+def rearm(vessel_id: CommandedVesselDep, services: ServicesDep) -> VesselModePublic:
     """Leave safe mode: the mission is aborted and the vessel is idle (DP holds where it is)."""
     refusal = services.runner.rearm(vessel_id)
     if refusal is not None:
