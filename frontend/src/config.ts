@@ -49,3 +49,10 @@ export const SIM_LIMITS = {
   gustStd: [0, 20],
   targetSpeed: [0, 30],
 } as const satisfies Record<string, readonly [number, number]>;
+/** Choice: a two-step confirmation (re-arm, taking control from another console) waits this long for the second press. */
+export const CONFIRM_MS = 4000;
+/**
+ * Choice: while it holds control, the console renews its lease every 3 s, a third of the backend's
+ * 10 s lease (backend/core/config.py CONTROL_LEASE_S), and reads who holds it as often otherwise.
+ */
+export const CONTROL_RENEW_MS = 3000;

@@ -12,6 +12,7 @@ import { type ApiClient, type VesselState, createApi, unwrap } from "./api/clien
 import { VesselCommands } from "./api/commands";
 import { SimControls } from "./api/sim";
 import { TokenStore, askForToken } from "./auth";
+import { consoleId } from "./control";
 import { type LatLon, type NedPose, degToRad, originOf, radToDeg } from "./geometry";
 import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
 import { FollowControl } from "./map/follow";
@@ -24,6 +25,7 @@ import { WaypointLayer } from "./map/waypoints";
 import type { Mission } from "./messages";
 import { hasEnded, legsSailed } from "./missionStates";
 import { AlarmBoard } from "./panels/alarms";
+import { ControlPanel } from "./panels/control";
 import { EventList } from "./panels/events";
 import { MissionPanel } from "./panels/mission";
 import { PlanPanel } from "./panels/plan";
@@ -99,7 +101,8 @@ async function main(): Promise<void> {
     tokens.set(await askForToken(dialog, reason));
     location.reload();
   };
-  const api = createApi(() => tokens.get(), () => void signInAgain("The backend refused the token; enter a valid one."));
+  const me = consoleId();
+  const api = createApi(() => tokens.get(), () => void signInAgain("The backend refused the token; enter a valid one."), me);
 
   const known = await signIn(tokens, api, dialog);
   signedIn = true;
@@ -224,6 +227,11 @@ async function main(): Promise<void> {
     acknowledge: role === "operator" ? (alarm) => commands.acknowledgeAlarm(alarm.id) : null,
     run,
   });
+  new ControlPanel($("#control"), me, {
+    control: () => commands.control(),
+    take: (force) => commands.takeControl(me, force),
+    lost: (text) => notice.error(text),
+  }, run, role === "operator");
   // Those not cleared come on the telemetry stream as well: the history must not stop the console.
   run(async () => (await commands.alarms()).forEach((alarm) => alarms.show(alarm)));
   // The bar above the map grows and shrinks with the alarms: the map must learn its new size.

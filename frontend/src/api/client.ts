@@ -17,16 +17,20 @@ export class ApiError extends Error {
   }
 }
 
+/** The header naming the console a command comes from (backend/core/config.py CLIENT_HEADER). */
+const CLIENT_HEADER = "X-Ferry-Client";
+
 /**
- * A client that sends the current token on every request and reports a 401, so the console can
- * ask for a new token instead of failing quietly.
+ * A client that sends the current token and this console's id on every request and reports a 401,
+ * so the console can ask for a new token instead of failing quietly.
  */
-export function createApi(token: () => string | null, onUnauthorized: () => void): ApiClient {
+export function createApi(token: () => string | null, onUnauthorized: () => void, clientId: string): ApiClient {
   const client = createClient<paths>({ baseUrl: location.origin });
   client.use({
     onRequest({ request }) {
       const current = token();
       if (current) request.headers.set("Authorization", `Bearer ${current}`);
+      request.headers.set(CLIENT_HEADER, clientId);
       return request;
     },
     onResponse({ response }) {

@@ -1,11 +1,13 @@
 /**
  * What the operator can ask of one vessel, as calls of the typed client: start and abort missions,
- * preview a transit plan, enter safe mode, steer by hand, re-arm, and read and acknowledge alarms.
+ * preview a transit plan, enter safe mode, steer by hand, re-arm, read and acknowledge alarms, and
+ * read and take command authority.
  * Each refusal surfaces as an ApiError carrying the backend's sentence.
  */
 
 import { type ApiClient, type Schemas, unwrap } from "./client";
 import type { Alarm } from "../alarms";
+import type { Control } from "../control";
 import type { ManualCommand } from "../manual";
 import type { Mission, Trajectory } from "../messages";
 
@@ -50,6 +52,15 @@ export class VesselCommands {
 
   acknowledgeAlarm(alarmId: number): Promise<Alarm> {
     return unwrap(this.api.POST("/api/v1/alarms/{alarm_id}/acknowledge", { params: { path: { alarm_id: alarmId } } }));
+  }
+
+  control(): Promise<Control> {
+    return unwrap(this.api.GET("/api/v1/vessels/{vessel_id}/control", { params: { path: { vessel_id: this.vessel } } }));
+  }
+
+  /** Take or renew control as console `client`; `force` takes it from another console. */
+  takeControl(client: string, force: boolean): Promise<Control> {
+    return unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/control", { params: { path: { vessel_id: this.vessel } }, body: { client, force } }));
   }
 
   async rearm(): Promise<void> {

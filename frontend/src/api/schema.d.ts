@@ -556,6 +556,35 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/vessels/{vessel_id}/control": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Control
+         * @description Who holds command authority of the vessel, since when, and how long the lease has left.
+         */
+        get: operations["get_control_api_v1_vessels__vessel_id__control_get"];
+        put?: never;
+        /**
+         * Take Control
+         * @description Take control, or renew it (the same call from the holder, keeping `since`). While another
+         *     client holds an unexpired lease: 409 naming it, unless `force` is true.
+         */
+        post: operations["take_control_api_v1_vessels__vessel_id__control_post"];
+        /**
+         * Release Control
+         * @description Give control back (the holder, naming itself in X-Ferry-Client); nobody holding it is no error.
+         */
+        delete: operations["release_control_api_v1_vessels__vessel_id__control_delete"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/vessels/{vessel_id}/manual": {
         parameters: {
             query?: never;
@@ -966,6 +995,54 @@ export interface components {
              * @default 0
              */
             restarts?: number;
+        };
+        /** ControlHolder */
+        ControlHolder: {
+            /** Client */
+            client: string;
+            /** Operator */
+            operator: string;
+        };
+        /** ControlPublic */
+        ControlPublic: {
+            /**
+             * Expires In S
+             * @description wall s until the holder's lease lapses unless renewed
+             */
+            expires_in_s: number | null;
+            /** @description who may command the vessel; null: anyone with an operator token */
+            holder: components["schemas"]["ControlHolder"] | null;
+            /**
+             * Lease S
+             * @description wall s the holder's control lasts unrenewed (POST again to renew)
+             */
+            lease_s: number;
+            /**
+             * Since
+             * @description wall-clock time the holder took control, UTC
+             */
+            since: string | null;
+            /** Vessel */
+            vessel: string;
+        };
+        /** ControlTake */
+        ControlTake: {
+            /**
+             * Client
+             * @description the console's id, as it sends in X-Ferry-Client
+             */
+            client: string;
+            /**
+             * Force
+             * @description take control from another client that holds it
+             * @default false
+             */
+            force?: boolean;
+            /**
+             * Operator
+             * @description who operates that console; default 'operator'
+             */
+            operator?: string | null;
         };
         /**
          * ConvexSetMessage
@@ -2777,7 +2854,10 @@ export interface operations {
     create_mission_api_v1_missions_post: {
         parameters: {
             query?: never;
-            header?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
             path?: never;
             cookie?: never;
         };
@@ -2904,7 +2984,10 @@ export interface operations {
     abort_mission_api_v1_missions__mission_id__abort_post: {
         parameters: {
             query?: never;
-            header?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
             path: {
                 mission_id: string;
             };
@@ -3020,7 +3103,10 @@ export interface operations {
     start_mission_api_v1_missions__mission_id__start_post: {
         parameters: {
             query?: never;
-            header?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
             path: {
                 mission_id: string;
             };
@@ -4392,10 +4478,221 @@ export interface operations {
             };
         };
     };
-    manual_api_v1_vessels__vessel_id__manual_post: {
+    get_control_api_v1_vessels__vessel_id__control_get: {
         parameters: {
             query?: never;
             header?: never;
+            path: {
+                vessel_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ControlPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    take_control_api_v1_vessels__vessel_id__control_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                vessel_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ControlTake"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ControlPublic"];
+                };
+            };
+            /** @description The body is not JSON text in UTF-8 */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Another client holds control */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The body is over 1024 KiB */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    release_control_api_v1_vessels__vessel_id__control_delete: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
+            path: {
+                vessel_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ControlPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Unknown vessel */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Another client holds control */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    manual_api_v1_vessels__vessel_id__manual_post: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
             path: {
                 vessel_id: string;
             };
@@ -4452,7 +4749,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description Not in safe mode, or the sender's link is too poor to steer by */
+            /** @description Not in safe mode, another client holds control, or the link is too poor to steer by */
             409: {
                 headers: {
                     [name: string]: unknown;
@@ -4493,7 +4790,10 @@ export interface operations {
     rearm_api_v1_vessels__vessel_id__rearm_post: {
         parameters: {
             query?: never;
-            header?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
             path: {
                 vessel_id: string;
             };
@@ -4537,7 +4837,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description Not in safe mode */
+            /** @description Not in safe mode, or another client holds control */
             409: {
                 headers: {
                     [name: string]: unknown;

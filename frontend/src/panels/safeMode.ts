@@ -4,7 +4,7 @@
  * vessel through dead-man commands, and re-arming (a two-step confirm) hands it back, idle.
  */
 
-import { MANUAL_PERIOD_MS, SAFE_MODE_HOLD_MS } from "../config";
+import { CONFIRM_MS, MANUAL_PERIOD_MS, SAFE_MODE_HOLD_MS } from "../config";
 import { type Axes, type ManualCommand, NO_INPUT, axesFromKeys, axesFromStick, holdS, isIdle, manualCommand } from "../manual";
 import { guardWithHold } from "../ui/hold";
 
@@ -17,9 +17,6 @@ export interface SafeModeActions {
   manualRefusal(): string | null;
   rearm(): Promise<void>;
 }
-
-/** Choice: the re-arm confirmation waits this long for the second press. */
-const CONFIRM_MS = 4000;
 
 export class SafeModeControl {
   private readonly button: HTMLButtonElement;
