@@ -57,7 +57,8 @@ def test_a_second_console_takes_control_and_the_first_is_refused(page: Page, bac
         first.screenshot(path="/tmp/authority-first.png")
         second.screenshot(path="/tmp/authority-second.png")
     finally:
-        # The next test's reset commands as a script, which a held lease would refuse.
-        backend.api.delete(CONTROL, headers={"X-Ferry-Client": b})
-        backend.api.delete(CONTROL, headers={"X-Ferry-Client": a})
+        # The next test's reset commands as a script, which a held lease would refuse; the holder
+        # closes first, as it would renew what it held.
         context.close()
+        for client in (b, a):
+            backend.api.delete(CONTROL, headers={"X-Ferry-Client": client}).raise_for_status()
