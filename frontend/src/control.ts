@@ -11,8 +11,8 @@ export type Control = Schemas["ControlPublic"];
 const KEY = "ferry.client";
 
 /**
- * This console's id: made once per tab and kept for it (sessionStorage), so a reload keeps the
- * control it held, and another tab is another console.
+ * This console's id: made once per tab and kept for it (sessionStorage), so a tab that crashed and
+ * reloads within the lease still holds its control, and another tab is another console.
  */
 export function consoleId(storage: Storage = sessionStorage, random: () => number = Math.random): string {
   const kept = storage.getItem(KEY);

@@ -230,6 +230,7 @@ async function main(): Promise<void> {
   new ControlPanel($("#control"), me, {
     control: () => commands.control(),
     take: (force) => commands.takeControl(me, force),
+    release: () => commands.releaseControl(),
     lost: (text) => notice.error(text),
   }, run, role === "operator");
   // Those not cleared come on the telemetry stream as well: the history must not stop the console.

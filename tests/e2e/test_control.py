@@ -1,6 +1,7 @@
 """Command authority (issue 22 item 2's "must show"): of two operator consoles, the second takes
 control with a confirmation; the first then shows who has control and since when, and its command
-(re-arm) is refused with the backend's sentence, changing nothing."""
+(re-arm) is refused with the backend's sentence, changing nothing. The holder's page closing frees
+the vessel at once."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import re
 from playwright.sync_api import Browser, Page, expect
 
 from tests.e2e.conftest import VESSEL, VIEWPORT, Backend, open_console
+from tests.utils.waiting import wait_for
 
 CONTROL = f"/vessels/{VESSEL}/control"
 CONSOLE_ID = re.compile(r"^console-[0-9a-f]{4}$")
@@ -56,6 +58,8 @@ def test_a_second_console_takes_control_and_the_first_is_refused(page: Page, bac
         assert backend.state()["mode"] == "safe"  # refused: nothing changed
         first.screenshot(path="/tmp/authority-first.png")
         second.screenshot(path="/tmp/authority-second.png")
+        second.goto("about:blank")  # the holder's page closes: it gives control back at once
+        wait_for(lambda: backend.api.get(CONTROL).json()["holder"] is None, timeout_s=2, what="control released")
     finally:
         # The next test's reset commands as a script, which a held lease would refuse; the holder
         # closes first, as it would renew what it held.

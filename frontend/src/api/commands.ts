@@ -63,6 +63,11 @@ export class VesselCommands {
     return unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/control", { params: { path: { vessel_id: this.vessel } }, body: { client, force } }));
   }
 
+  /** Give control back; sent even as the page closes (keepalive), so the vessel is free at once. */
+  async releaseControl(): Promise<void> {
+    await unwrap(this.api.DELETE("/api/v1/vessels/{vessel_id}/control", { params: { path: { vessel_id: this.vessel } }, keepalive: true }));
+  }
+
   async rearm(): Promise<void> {
     await unwrap(this.api.POST("/api/v1/vessels/{vessel_id}/rearm", { params: { path: { vessel_id: this.vessel } } }));
   }

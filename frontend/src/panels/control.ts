@@ -1,7 +1,8 @@
 /**
  * Command authority in the header: who holds control of the vessel and since when, and "Take
  * control", which asks for a second press when another console holds it. While this console holds
- * control it renews its lease; when another takes it over, the box turns to say who and when.
+ * control it renews its lease, and it gives control back as the page closes; when another takes it
+ * over, the box turns to say who and when.
  */
 
 import { CONFIRM_MS, CONTROL_RENEW_MS } from "../config";
@@ -11,6 +12,8 @@ export interface ControlActions {
   control(): Promise<Control>;
   /** Take or renew control; `force` takes it from another console. Rejects with the 409's sentence. */
   take(force: boolean): Promise<Control>;
+  /** Give control back (this console is closing). */
+  release(): Promise<void>;
   /** This console held control and another took it; `text` says who and since when. */
   lost(text: string): void;
 }
@@ -29,6 +32,11 @@ export class ControlPanel {
     this.button.onclick = () => this.pressed();
     this.run(() => this.refresh());
     window.setInterval(() => this.run(() => this.refresh()), CONTROL_RENEW_MS);
+    // A closed console frees the vessel at once, not a lease later; a reload takes it back on the
+    // first press, as the id is kept for the tab.
+    window.addEventListener("pagehide", () => {
+      if (this.current && describeControl(this.current, this.me).mine) void this.actions.release().catch(() => undefined);
+    });
   }
 
   /** Renew the lease while this console holds it; otherwise read who does. */
