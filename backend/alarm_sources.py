@@ -4,6 +4,8 @@ vessel side says on the bus. The monitors of issue 19 raise theirs through the s
     watch_health(alarms, health, vessels)        a silent simulator or DP node, stale navigation
     watch_missions(alarms, runner, interrupted)  a mission that failed, unless the operator ended it
     watch_vessel_side(alarms, bus, db)           the vessel side's AlarmReports (bus.alarms)
+    watch_monitors(alarms, runner)               the monitors' conditions (missions.monitors)
+    watch_link(health, runner, operators, vessels)   the operator consoles connected, for the link monitor
 
 Health is read as a level at every look of the watch (backend.health), not as the edge of its
 announcement: a condition the previous run of the backend left raised is rectified by the first look
@@ -11,6 +13,9 @@ that finds it gone, so a restart leaves no alarm standing for a DP node that cam
 """
 
 from __future__ import annotations
+
+import time
+from collections.abc import Callable
 
 from backend.alarms import Alarms
 from backend.api.schemas import MissionPublic
@@ -20,9 +25,10 @@ from bus import keys
 from bus.messages import AlarmReport
 from bus.session import Bus
 from missions.mission import Mission
+from missions.monitors.condition import Condition
 from missions.runner import MissionRunner
 
-HEALTH, MISSIONS = "health", "missions"
+HEALTH, MISSIONS, MONITOR = "health", "missions", "monitor"
 NAVIGATION = "navigation"
 
 
@@ -33,6 +39,11 @@ def health_key(name: str) -> str:
 
 def mission_key(mission_id: str) -> str:
     return f"{MISSIONS}/{mission_id}"
+
+
+def monitor_key(key: str) -> str:
+    """The alarm key of a monitor's condition (missions.monitors: 'navigation', 'thrust/0', ...)."""
+    return f"{MONITOR}/{key}"
 
 
 def vessel_side_key(source: str, key: str) -> str:
@@ -99,3 +110,29 @@ def watch_vessel_side(alarms: Alarms, bus: Bus, db: Database) -> None:
 def _failed(mission_id: str, error: str | None) -> str:
     reason = (error or "no reason was given.").rstrip(".")
     return f"Mission {mission_id} failed: {reason}."
+
+
+def watch_monitors(alarms: Alarms, runner: MissionRunner) -> None:
+    """An alarm at each monitor's raise, with its sentence and severity, rectified when it rectifies,
+    both at the bus time the monitor judged them."""
+
+    def on_condition(vessel: str, condition: Condition) -> None:
+        key = monitor_key(condition.key)
+        if condition.raised:
+            alarms.raise_(key, condition.severity, condition.text, vessel, MONITOR, condition.t)
+        else:
+            alarms.rectify(key, vessel, condition.t)
+
+    runner.on_monitor.append(on_condition)
+
+
+def watch_link(health: HealthWatch, runner: MissionRunner, operators: Callable[[str], int], vessels: list[str]) -> None:
+    """At every look of the health watch, each vessel's count of operator consoles, on wall time, to
+    the runner's link monitor (which watch_monitors makes an alarm)."""
+
+    def look() -> None:
+        t = time.monotonic()
+        for vessel in vessels:
+            runner.operator_link(vessel, t, operators(vessel))
+
+    health.on_look.append(look)

@@ -9,7 +9,7 @@ that has dropped more than `DROP_LIMIT` in a row without reading is disconnected
 from __future__ import annotations
 
 import asyncio
-from collections import deque
+from collections import Counter, deque
 from dataclasses import dataclass, field
 
 CLIENT_QUEUE = 64
@@ -22,6 +22,8 @@ DROP_LIMIT = 600
 @dataclass(eq=False)
 class Client:
     vessel: str
+    operator: bool = False
+    """connected with the operator's token (the link monitor counts these, missions.monitors.link)"""
     queue: deque[str] = field(default_factory=lambda: deque(maxlen=CLIENT_QUEUE))
     ready: asyncio.Event = field(default_factory=asyncio.Event)
     dropped_in_a_row: int = 0
@@ -55,6 +57,7 @@ class Broadcaster:
     def __init__(self, loop: asyncio.AbstractEventLoop):
         self._loop = loop
         self._clients: set[Client] = set()
+        self._operators: Counter[str] = Counter()
 
     def publish(self, vessel: str | None, text: str) -> None:
         """Send to every client of `vessel` (None: of every vessel). Safe from any thread."""
@@ -66,10 +69,17 @@ class Broadcaster:
             if vessel is None or client.vessel == vessel:
                 client.offer(text)
 
-    def connect(self, vessel: str) -> Client:
-        client = Client(vessel)
+    def connect(self, vessel: str, operator: bool = False) -> Client:
+        client = Client(vessel, operator)
         self._clients.add(client)
+        self._operators[vessel] += operator
         return client
 
+    def operators(self, vessel: str) -> int:
+        """The vessel's clients connected with the operator's token now (from any thread: one read)."""
+        return self._operators[vessel]
+
     def disconnect(self, client: Client) -> None:
-        self._clients.discard(client)
+        if client in self._clients:
+            self._clients.discard(client)
+            self._operators[client.vessel] -= client.operator

@@ -101,6 +101,8 @@ class Services:
         alarm_sources.watch_health(services.alarms, services.health, settings.vessels)
         alarm_sources.watch_missions(services.alarms, services.runner, services.archive.interrupted)
         alarm_sources.watch_vessel_side(services.alarms, bus, db)
+        alarm_sources.watch_monitors(services.alarms, services.runner)
+        alarm_sources.watch_link(services.health, services.runner, services.broadcaster.operators, settings.vessels)
         services.telemetry.listeners.append(services._broadcast)
         if settings.viser_port:
             services.view3d = View3D(harbour, settings.host, settings.viser_port)

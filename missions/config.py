@@ -167,3 +167,72 @@ ODOMETER_STEP_M = 0.5
 """Choice: a mission's distance sailed (missions.metrics) counts in steps of at least this, from the
 last point counted: the navigation estimate's jitter while the vessel holds station would otherwise
 add up as distance (12 m in two minutes of holding while a plan was made, in the deployment test)."""
+
+# ---- monitors (missions.monitors): what a real vessel can observe of a fault (issue 19 item 2)
+
+MONITOR_CLEAR_S = 2.0
+"""Choice: a monitor's symptom must be gone this long before its condition is rectified, so that a
+symptom at the edge of its bound does not raise and rectify an alarm at every sample."""
+
+NAV_DWELL_S = 0.5
+"""Choice: a navigation symptom (not valid, a GNSS quantity lost or rejected, a deviation above its
+bound) raises after five 10 Hz estimates: longer than the observer's own three before it announces a
+jump (navigation.config.ANNOUNCE_AFTER), so a chance rejection (p = 1e-4 a fix) raises nothing."""
+
+NAV_POSITION_STD_M = 0.25
+"""Choice: the position deviation, the estimate's (Nav.quality) or the receiver's own (GnssFix, GST),
+above which navigation is degraded: an RTK fix gives centimetres (the filter ~0.01 m), a float
+solution decimetres; a quarter of the metre of water a docking leaves
+(navigation.config.VALID_POSITION_STD_M)."""
+
+NAV_HEADING_STD = math.radians(1.0)
+"""Choice: the same for the heading, rad: ten times a GNSS compass's 0.1 deg (sim.config)."""
+
+AZIMUTH_WINDOW_S = 1.0
+"""Choice: sim seconds over which a pod's azimuth is held against its servo's model (missions.monitors.azimuth)."""
+
+AZIMUTH_LAG_RAD = math.radians(5.0)
+"""Choice: an azimuth that falls this far behind what its servo model (vessel/params.yaml: 35 deg/s,
+gain 5 1/s) makes of its commands within AZIMUTH_WINDOW_S does not follow. A healthy servo in the
+simulator keeps within a fraction of a degree; a stuck one is found as soon as its command moves
+about 1.5 deg from where it stands."""
+
+THRUST_RATIO = 0.7
+"""Choice: a pod that delivers less than this share of the force its propeller model expects from
+its commands (first-order rpm, T_n = 0.3 s, vessel/params.yaml) gives much less than commanded; a
+thrust_reduced of 0.5, or a lost pod, is well below it."""
+
+THRUST_MIN_N = 5.0
+"""Choice: only an expected force of at least this is judged (1 % of the 500 N a pod gives): at less,
+a pod at rest cannot be told from a lost one. Holding station in calm water a pod is asked for
+10-30 N (measured at the start of a Ravnkloa transit), so a lost one is found there too."""
+
+THRUST_DWELL_S = 0.5
+"""Choice: a shortfall must last this long: the propeller model already follows the rpm's lag, so
+this covers only a real drive's slack (a few of its 0.3 s time constants are not needed)."""
+
+TRACKING_ERROR_M = 3.0
+"""Choice: a position error (reference less navigation) above this is a tracking fault: about the
+3.4 m Paper E's gains reached at transit speed (control.config.CRUISE_GAINS), which the cruise
+gains bring well under."""
+
+TRACKING_DWELL_S = 5.0
+"""Choice: the error must last this long, so a gust or a replan's blend is not a fault."""
+
+LIDAR_SILENT_S = 1.0
+"""Choice: sim seconds without a lidar scan, once one has been heard, while a docking phase needs the
+lidar (ten scans at the VLP-16's 10 Hz, Paper G Table 1); at numeric time scales never less than
+LIDAR_LATENCY_S of wall time, as the simulator scans less often then (sim.config.LIDAR_MAX_WALL_RATE_HZ)."""
+
+LIDAR_LATENCY_S = 0.15
+"""Choice: wall seconds between scans the monitor allows at numeric time scales: three of the
+simulator's wall-rate limit (20 a wall second), so at x10 silence is 1.5 s of sim time."""
+
+WIND_LIMIT_M_S = 10.0
+"""Choice: the mean wind above which milliAmpere does not sail (the thesis names no limit; its trials
+saw 1-5 m/s): at 10 m/s abeam the wind load (vessel.wind, Blendermann) is about 500 N, half the
+1000 N of sway the two pods give (Paper F's |Y| bound), leaving the other half for gusts and control."""
+
+LINK_LOST_S = 10.0
+"""Choice: wall seconds with no operator console connected, after one has been, before the link is
+reported lost (a console reloading or a short Wi-Fi drop comes back within a few)."""

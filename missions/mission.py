@@ -24,7 +24,7 @@ from missions.continuity import ContinuousReference
 from missions.guards import AtRest
 from missions.legs import Leg, LegKind
 from missions.machine import api_names, build, describe
-from missions.phases import Context, Phase, Refusal, Step, phases_for
+from missions.phases import Context, DockingPhase, Phase, Refusal, Step, phases_for
 from planners.colav import TargetSituation
 from planners.convex_set import ConvexSet
 from planners.types import Trajectory
@@ -121,6 +121,11 @@ class Mission:
         """The plan's time less bus time: a transit plan keeps its planner's clock (from 0, and a
         pause shifts it), a docking plan is stamped on the bus clock (0)."""
         return 0.0 if self._phase is None else self._phase.plan_offset_s
+
+    @property
+    def needs_lidar(self) -> bool:
+        """A docking phase runs: its planner's obstacle points are the lidar's (missions.perception)."""
+        return isinstance(self._phase, DockingPhase)
 
     @property
     def convex_set(self) -> ConvexSet | None:

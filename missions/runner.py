@@ -7,6 +7,8 @@
         .safe_mode(vessel, reason), .manual(vessel, surge, sway, yaw, hold_s), .rearm(vessel) -> Refusal | None
         .mission(id), .missions(), .current(vessel), .mode(vessel)
         .on_transition: [callback(mission)], .on_event: [callback(mission, MissionEvent)]   persistence hooks
+        .monitors(vessel) -> VesselMonitors; .on_monitor: [callback(vessel, Condition)]   faults observed
+        .operator_link(vessel, t_wall, operators)      the backend's count of operator consoles
         .close()
 
 Bus: subscribes to nav, actuator state, lidar, wind, the vessel's AIS receiver, the world's unmapped
@@ -18,6 +20,11 @@ DP and takes manual commands only), mission state (`ferry/{vessel}/mission`), ev
 target's COLREGs situation while a transit's collision avoidance classifies traffic
 (`ferry/{vessel}/situations`). Each lidar scan passes the vessel's perception (missions.perception),
 whose points are the docking planner's obstacle points and go out on `ferry/{vessel}/lidar/obstacles`.
+
+The vessel's monitors (missions.monitors) are fed from the same subscriptions, the actuator commands
+the DP node sends and the GNSS receiver's fixes, and judged at each tick at the clock's instant;
+each raise and rectify goes to `on_monitor` (the backend makes them alarms). A start is refused
+while one is raised at severity alarm (the wind above the limit among them).
 
 Traffic is what the vessel's AIS says (`ferry/{vessel}/sensors/ais`, or `.receive_ais` for a receiver
 on the API), decoded (navigation.ais) and tracked (navigation.tracking, one tracker per vessel, run on
@@ -46,10 +53,12 @@ from shapely.geometry import MultiPolygon, Polygon
 from bus import keys
 from bus.heartbeat import Heartbeats
 from bus.messages import (
+    ActuatorCmd,
     ActuatorState,
     AisSentences,
     Clock,
     Event,
+    GnssFix,
     LidarScan,
     ManualCommand,
     MissionState,
@@ -58,6 +67,7 @@ from bus.messages import (
     PerceivedPoints,
     Situations,
     TargetSituation,
+    TimeScale,
     Tracks,
     TrackState,
     VesselMode,
@@ -73,6 +83,8 @@ from missions import config
 from missions.legs import crossing_legs, hull_in_water, to_berth_poses, waypoint_legs
 from missions.metrics import Metrics
 from missions.mission import Mission, MissionEvent
+from missions.monitors.board import VesselMonitors
+from missions.monitors.condition import Condition
 from missions.perception import Perception
 from missions.phases import Context, Refusal
 from missions.planning import Planners, PlanWorker
@@ -95,6 +107,7 @@ class UnknownVessel(LookupError):
 @dataclass
 class _Vessel:
     perception: Perception
+    monitors: VesselMonitors = field(default_factory=VesselMonitors)
     nav: Nav | None = None
     actuators: ActuatorState | None = None
     mission: Mission | None = None
@@ -124,6 +137,7 @@ class MissionRunner:
         self.worker = PlanWorker()
         self.on_transition: list[Callable[[Mission], None]] = []
         self.on_event: list[Callable[[Mission, MissionEvent], None]] = []
+        self.on_monitor: list[Callable[[str, Condition], None]] = []
         self._vessels = {keys.check_vessel_id(v): _Vessel(Perception(harbour.land)) for v in vessels}
         self._missions: dict[str, Mission] = {}
         self._metrics: dict[str, Metrics] = {}
@@ -131,6 +145,7 @@ class MissionRunner:
         self._now = 0.0
         self._nav_lost_after_s = config.NAV_LOST_AFTER_S  # at the clock's time scale (config.NAV_LATENCY_S)
         self._wind_ne = np.zeros(2)
+        self._time_scale: TimeScale = "max"  # the clock's, as last heard
         self._obstacles = MultiPolygon()  # the world's unmapped ones: ground truth, for the metrics only
         self._ais_lock = threading.Lock()
         self.lockstep = Participant(bus, config.PARTICIPANT, LOOP_PERIOD_S, NAV_WAIT_S)
@@ -138,7 +153,9 @@ class MissionRunner:
         self._heartbeats = [Heartbeats(bus, v, "runner", lambda: {"t": self._now}) for v in self._vessels]
         for vessel in self._vessels:
             bus.subscribe_latest(keys.nav(vessel), Nav, self._on_nav)
-            bus.subscribe_latest(keys.actuators_state(vessel), ActuatorState, self._on_actuators)
+            bus.subscribe(keys.actuators_state(vessel), ActuatorState, self._on_actuators)  # each: the monitors'
+            bus.subscribe(keys.actuators_cmd(vessel), ActuatorCmd, self._on_command)
+            bus.subscribe(keys.sensors_gnss(vessel), GnssFix, self._on_fix)
             bus.subscribe_latest(keys.lidar(vessel), LidarScan, self._on_lidar)
             bus.subscribe(keys.ais(vessel), AisSentences, self._on_ais)
         bus.subscribe(keys.WIND, Wind, self._on_wind)
@@ -228,6 +245,12 @@ class MissionRunner:
                 return Refusal(f"Vessel '{mission.vessel}' is in safe mode; re-arm it before starting a mission.")
             if v.mission is not None and v.mission is not mission and v.mission.running:
                 return Refusal(f"Vessel '{mission.vessel}' is running mission {v.mission.id}; abort it first.")
+            self._check_monitors(mission.vessel, self._now)  # a wind heard since the last tick counts
+            if (alarm := v.monitors.blocking()) is not None:
+                return Refusal(
+                    f"Vessel '{mission.vessel}' has an active {alarm.key} alarm: {alarm.text.rstrip('.')}; "
+                    "start once it is rectified."
+                )
             refusal = mission.start(self._now + LOOP_PERIOD_S, v.nav)
             if refusal is None:
                 v.mission = mission
@@ -311,13 +334,22 @@ class MissionRunner:
 
     def _on_nav(self, key: str, nav: Nav) -> None:
         v = self._vessels[keys.vessel_of(key)]
+        v.monitors.nav(nav)
         if nav.valid:  # a receiver without a fix says so; its numbers are not navigation
             v.nav = nav
         with self.lockstep.arriving():
             v.heard_t = nav.t
 
     def _on_actuators(self, key: str, state: ActuatorState) -> None:
-        self._vessels[keys.vessel_of(key)].actuators = state
+        v = self._vessels[keys.vessel_of(key)]
+        v.actuators = state
+        v.monitors.actuators(state)
+
+    def _on_fix(self, key: str, fix: GnssFix) -> None:
+        self._vessels[keys.vessel_of(key)].monitors.fix(fix)
+
+    def _on_command(self, key: str, cmd: ActuatorCmd) -> None:
+        self._vessels[keys.vessel_of(key)].monitors.command(cmd)
 
     def _on_lidar(self, key: str, scan: LidarScan) -> None:
         """Perceive each scan heard (persistence counts scans: in lockstep every one comes; faster than
@@ -325,6 +357,7 @@ class MissionRunner:
         perceived every PERCEIVED_PERIOD_S, for the console and the 3D view."""
         vessel = keys.vessel_of(key)
         v = self._vessels[vessel]
+        v.monitors.scan(scan.t)
         points = v.perception.update(scan)
         if scan.t - v.perceived_sent_t >= config.PERCEIVED_PERIOD_S - EPS_S:
             v.perceived_sent_t = scan.t
@@ -340,6 +373,8 @@ class MissionRunner:
     def _on_wind(self, _key: str, wind: Wind) -> None:
         # The mean wind, as air velocity (towards), for the transit planner's energy model.
         self._wind_ne = -wind.speed * np.array([math.cos(wind.from_angle), math.sin(wind.from_angle)])
+        for v in self._vessels.values():
+            v.monitors.wind(wind)
 
     def _on_ais(self, key: str, message: AisSentences) -> None:
         self.receive_ais(message.sentences, keys.vessel_of(key), message.t)
@@ -422,7 +457,9 @@ class MissionRunner:
             self._nav_lost_after_s = sim_seconds_at_least(
                 config.NAV_LOST_AFTER_S, config.NAV_LATENCY_S, clock.time_scale
             )
+            self._time_scale = clock.time_scale
             for vessel in self._vessels:
+                self._check_monitors(vessel, clock.t)
                 now = clock.t + LOOP_PERIOD_S
                 self._tick(vessel, now, lockstep, self._targets(vessel, clock.t, now))
             running = any(v.mission is not None and v.mission.running for v in self._vessels.values())
@@ -456,9 +493,32 @@ class MissionRunner:
         if not mission.running:
             self._publish_mode(vessel, "safe" if v.safe else "idle", f"Mission {mission.id} is {mission.state}.")
         elif setpoint is not None:
-            self.bus.publish(keys.reference(vessel), to_reference(now, setpoint))
+            reference = to_reference(now, setpoint)
+            self.bus.publish(keys.reference(vessel), reference)
+            v.monitors.reference(now, reference.north, reference.east)
         self._publish_situations(vessel, now, mission.situations if mission.running else ())
         self._repeat_mode(vessel, now)
+
+    def monitors(self, vessel: str) -> VesselMonitors:
+        """The vessel's monitors: `.active()` says which are raised now."""
+        return self._vessel(vessel).monitors
+
+    def operator_link(self, vessel: str, t_wall: float, operators: int) -> None:
+        """The backend's count of the vessel's operator consoles at wall time t_wall (missions.monitors.link)."""
+        self._said(vessel, self._vessel(vessel).monitors.check_link(t_wall, operators))
+
+    def _check_monitors(self, vessel: str, now: float) -> None:
+        """Judge the vessel's monitors at the clock's instant `now`, whose observations are in."""
+        v = self._vessels[vessel]
+        mission = v.mission
+        running = mission is not None and mission.running
+        needs_lidar = running and mission is not None and mission.needs_lidar
+        self._said(vessel, v.monitors.check(now, v.nav, self._time_scale, running, needs_lidar))
+
+    def _said(self, vessel: str, changed: list[Condition]) -> None:
+        for condition in changed:
+            for callback in self.on_monitor:
+                callback(vessel, condition)
 
     def _publish_mode(self, vessel: str, mode: VesselModeName, reason: str) -> None:
         v = self._vessels[vessel]

@@ -18,7 +18,7 @@ import json
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 from pydantic import TypeAdapter, ValidationError
 
-from backend.api.deps import role_of, unknown_vessel
+from backend.api.deps import Role, role_of, unknown_vessel
 from backend.api.messages import ClientMessage
 from backend.broadcast import Client
 from backend.services import Services
@@ -38,11 +38,12 @@ async def _refuse(websocket: WebSocket, code: int, detail: str) -> None:
 async def telemetry(websocket: WebSocket, vessel: str = "", token: str = "") -> None:
     services: Services = websocket.app.state.services
     await websocket.accept()
-    if not token or role_of(token, services) is None:
+    role = role_of(token, services) if token else None
+    if role is None:
         return await _refuse(websocket, CLOSE_UNAUTHORIZED, "A valid token is needed: add ?token=<token>.")
     if vessel not in services.telemetry.vessels:
         return await _refuse(websocket, CLOSE_NOT_FOUND, unknown_vessel(vessel))
-    client = services.broadcaster.connect(vessel)
+    client = services.broadcaster.connect(vessel, operator=role is Role.operator)
     answering: asyncio.Task[None] | None = None
     try:
         state = services.states.get(vessel)
