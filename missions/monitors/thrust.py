@@ -54,6 +54,6 @@ class ThrustMonitor(Monitor):
         if self.expected_n >= THRUST_MIN_N and self.delivered_n < THRUST_RATIO * self.expected_n:
             symptom = (
                 f"The {POD_NAMES[self.pod]} thruster delivers {self.delivered_n:.0f} N of the "
-                f"{self.expected_n:.0f} N commanded ({self.delivered_n / self.expected_n:.0%})."
+                f"{self.expected_n:.0f} N its commands ask for ({self.delivered_n / self.expected_n:.0%})."
             )
         return self._judge(now, symptom)
