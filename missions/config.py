@@ -188,28 +188,41 @@ solution decimetres; a quarter of the metre of water a docking leaves
 NAV_HEADING_STD = math.radians(1.0)
 """Choice: the same for the heading, rad: ten times a GNSS compass's 0.1 deg (sim.config)."""
 
-AZIMUTH_WINDOW_S = 1.0
-"""Choice: sim seconds over which a pod's azimuth is held against its servo's model (missions.monitors.azimuth)."""
+ACTUATOR_LATENCY_S = 0.1
+"""Choice: wall seconds an actuator command may take from the DP node to the thrusters at numeric
+time scales, so a monitor takes any command of the last ACTUATOR_LATENCY_S x scale of sim time as
+possibly the one in force: at x10 the DP node's commands have arrived up to 0.05 s of wall time
+(0.45 s of sim time) late under load (sim.config.COMMAND_LATENCY_S), twice that here. In lockstep
+('max') the command of an instant acts from that instant, and this is 0."""
 
-AZIMUTH_LAG_RAD = math.radians(5.0)
-"""Choice: an azimuth that falls this far behind what its servo model (vessel/params.yaml: 35 deg/s,
-gain 5 1/s) makes of its commands within AZIMUTH_WINDOW_S does not follow. A healthy servo in the
-simulator keeps within a fraction of a degree; a stuck one is found as soon as its command moves
-about 1.5 deg from where it stands."""
+AZIMUTH_WINDOW_S = 0.5
+"""Choice: sim seconds (plus the command latency) over which a pod's azimuth must have stood still
+while every command was away from it for it not to follow: a healthy servo (a proportional loop of
+gain 5 1/s, vessel/params.yaml) closes 92 % of an error in that time, or slews at 35 deg/s."""
+
+AZIMUTH_ERROR_RAD = math.radians(1.5)
+"""Choice: how far every command of the window must be from where the azimuth stands, which must
+have moved less than half of it: three times the 0.5 deg jitter of DP's commands on noisy navigation.
+On a straight leg a stuck pod's command drifts from it by about a degree a second, so the smaller
+this, the sooner it is found there (Ravnkloa transit, measured: 3 deg 3.3 s, 2 deg 2.4 s, 1.5 deg 1.85 s); while
+the vessel turns, its commands slew and any of these finds it within 0.6 s."""
+
+THRUST_WINDOW_S = 1.0
+"""Choice: sim seconds (plus the command latency) whose least commanded force a pod must deliver:
+three of its propeller's 0.3 s time constants (vessel/params.yaml), after which a healthy pod gives
+93 % of a step (f = k n|n|, n at 96 %)."""
 
 THRUST_RATIO = 0.7
-"""Choice: a pod that delivers less than this share of the force its propeller model expects from
-its commands (first-order rpm, T_n = 0.3 s, vessel/params.yaml) gives much less than commanded; a
-thrust_reduced of 0.5, or a lost pod, is well below it."""
+"""Choice: a pod that delivers less than this share of the least force commanded over the window
+gives much less than commanded; a thrust_reduced of 0.5, or a lost pod, is well below it."""
 
 THRUST_MIN_N = 5.0
-"""Choice: only an expected force of at least this is judged (1 % of the 500 N a pod gives): at less,
+"""Choice: only a commanded force of at least this is judged (1 % of the 500 N a pod gives): at less,
 a pod at rest cannot be told from a lost one. Holding station in calm water a pod is asked for
 10-30 N (measured at the start of a Ravnkloa transit), so a lost one is found there too."""
 
-THRUST_DWELL_S = 0.5
-"""Choice: a shortfall must last this long: the propeller model already follows the rpm's lag, so
-this covers only a real drive's slack (a few of its 0.3 s time constants are not needed)."""
+THRUST_DWELL_S = 0.3
+"""Choice: a shortfall must last this long (three ActuatorState samples), so one late sample raises nothing."""
 
 TRACKING_ERROR_M = 3.0
 """Choice: a position error (reference less navigation) above this is a tracking fault: about the

@@ -5,8 +5,8 @@ its Condition (missions.monitors.condition); the mission runner holds one Vessel
 
     navigation.NavigationMonitor   Nav silent, not valid, GNSS lost or rejected, deviations too large
     gnss.GnssMonitor               the GNSS receiver's own reported deviations (GST) above their bounds
-    azimuth.AzimuthMonitor(pod)    a pod's azimuth that does not follow its servo model's answer to its commands
-    thrust.ThrustMonitor(pod)      a pod that delivers much less force than its propeller model expects
+    azimuth.AzimuthMonitor(pod)    a pod's azimuth that stands still while its commands are away from it
+    thrust.ThrustMonitor(pod)      a pod that delivers much less force than it has been commanded
     tracking.TrackingMonitor       the position error to the reference above a bound for a time
     lidar.LidarMonitor             no lidar scan while a docking phase needs it
     wind.WindMonitor               the mean wind above the vessel's limit

@@ -84,8 +84,8 @@ class VesselMonitors:
                 [
                     self.navigation.check(now, time_scale),
                     self.gnss.check(now),
-                    *(m.check(now) for m in self.azimuths),
-                    *(m.check(now) for m in self.thrusts),
+                    *(m.check(now, time_scale) for m in self.azimuths),
+                    *(m.check(now, time_scale) for m in self.thrusts),
                     self.tracking.check(now, nav, tracking),
                     self.lidar.check(now, needs_lidar, time_scale),
                     self.wind_monitor.check(now),

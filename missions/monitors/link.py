@@ -26,5 +26,5 @@ class LinkMonitor(Monitor):
         self._had_operator |= operators > 0
         symptom = None
         if self._had_operator and operators == 0:
-            symptom = f"No operator console has been connected for {LINK_LOST_S:g} s."
+            symptom = f"No operator console has been connected for {self.raise_s:g} s."
         return self._judge(t, symptom)

@@ -26,8 +26,11 @@ def commanded(t: float, rng: np.random.Generator) -> ThrusterCmd:
     return ThrusterCmd(force=(float(force[0]), float(force[1])), azimuth=(float(azimuth[0]), float(azimuth[1])))
 
 
-def pods(duration_s: float, fault: Fault | None = None, onset_s: float = math.inf, seed: int = 2) -> Iterator:
-    """(t, ActuatorState at t, ActuatorCmd sent at t) every 0.1 s for duration_s."""
+def pods(
+    duration_s: float, fault: Fault | None = None, onset_s: float = math.inf, end_s: float = math.inf, seed: int = 2
+) -> Iterator:
+    """(t, ActuatorState at t, ActuatorCmd sent at t) every 0.1 s for duration_s, the fault acting from
+    onset_s to end_s."""
     plant, rng = Plant(), np.random.default_rng(seed)
     state = SimState(eta=np.zeros(3), rpm=np.full(2, 400.0))
     for k in range(round(duration_s / PERIOD_S) + 1):
@@ -49,5 +52,5 @@ def pods(duration_s: float, fault: Fault | None = None, onset_s: float = math.in
         )
         yield t, reported, message
         for _ in range(round(PERIOD_S / STEP_S)):
-            acting = fault.thrusters(cmd, state) if fault is not None and t >= onset_s - 1e-9 else cmd
+            acting = fault.thrusters(cmd, state) if fault is not None and onset_s - 1e-9 <= t < end_s - 1e-9 else cmd
             state = plant.step(state, acting, np.zeros(2), STEP_S)

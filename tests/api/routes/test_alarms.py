@@ -163,3 +163,24 @@ def test_whoami_names_the_tokens_role(client):
     assert client.get("/api/v1/whoami", headers=OP).json() == {"role": "operator"}
     assert client.get("/api/v1/whoami", headers=OBS).json() == {"role": "observer"}
     assert client.get("/api/v1/whoami").status_code == 401
+
+
+def test_the_operator_link_is_an_alarm_once_every_operator_console_has_gone(client):
+    """The link monitor counts operator consoles only (an observer's is none) on the health watch's
+    wall-time looks; its dwell is shortened here from LINK_LOST_S to a fifth of a second."""
+    services = client.app.state.services
+    services.runner.monitors(V).link.raise_s = 0.2
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel={V}&token={OPERATOR}") as ws:
+        ws.receive_text()
+        wait_for(lambda: services.broadcaster.operators(V) == 1, what="the operator console counted")
+        with client.websocket_connect(f"/api/v1/ws/telemetry?vessel={V}&token={OBSERVER}") as watcher:
+            watcher.receive_text()
+            assert services.broadcaster.operators(V) == 1
+    wait_for(lambda: services.broadcaster.operators(V) == 0, what="the operator console gone")
+    alarm = wait_for(lambda: next(iter(alarms(client, active=True)), None), what="the link alarm")
+    print(alarms(client))
+    assert (alarm["source"], alarm["severity"]) == ("monitor", "warning")
+    assert alarm["text"] == "No operator console has been connected for 0.2 s."
+    with client.websocket_connect(f"/api/v1/ws/telemetry?vessel={V}&token={OPERATOR}") as ws:
+        rectified = next_alarm(ws, state="rectified_unacknowledged")
+        assert rectified["id"] == alarm["id"]

@@ -172,6 +172,35 @@ def test_start_crossing_wrong_state(api, operator):
     assert busy.json() == {"detail": f"Vessel '{V}' is running mission {mission_id}; abort it first."}
 
 
+def test_start_refused_while_a_monitor_is_in_alarm_or_the_wind_above_the_limit(api, operator, observer):
+    """Issue 19: a start is refused, with a sentence naming the alarm, and the mission stays Ready."""
+    mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
+
+    def monitor_alarm(key: str):
+        alarms = api.get("/api/v1/alarms", headers=observer).json()
+        return next((a for a in alarms if a["source"] == "monitor" and a["text"] and key in a["text"]), None)
+
+    def refused_with(sentence_start: str) -> None:
+        refused = api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
+        assert refused.status_code == 409
+        assert refused.json()["detail"].startswith(sentence_start)
+        assert refused.json()["detail"].endswith("; start once it is rectified.")
+        assert api.get(f"/api/v1/missions/{mission_id}", headers=observer).json()["state"] == "Ready"
+
+    fault = {"vessel": V, "kind": "gnss_loss"}
+    fault_id = api.post("/api/v1/sim/faults", json=fault, headers=operator).json()["id"]
+    alarm = wait_for(lambda: monitor_alarm("GNSS position lost"), what="the navigation monitor's alarm")
+    assert alarm["severity"] == "alarm" and alarm["state"] == "active_unacknowledged"
+    refused_with(f"Vessel '{V}' has an active navigation alarm: GNSS position lost (no valid fix)")
+    api.delete(f"/api/v1/sim/faults/{fault_id}", headers=operator)
+    services = api.app.state.services
+    wait_for(lambda: services.runner.monitors(V).blocking() is None, what="the navigation alarm rectified")
+
+    assert api.put("/api/v1/sim/wind", json={"speed": 12.0, "from_deg": 90.0}, headers=operator).status_code == 200
+    wait_for(lambda: monitor_alarm("The mean wind is 12.0 m/s"), what="the wind monitor's alarm")
+    refused_with(f"Vessel '{V}' has an active wind alarm: The mean wind is 12.0 m/s, above the vessel's 10 m/s limit")
+
+
 def test_abort_mission(api, operator, observer):
     mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
     api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)

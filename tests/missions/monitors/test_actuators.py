@@ -14,15 +14,15 @@ from missions.monitors.thrust import ThrustMonitor
 from sim.faults import AzimuthStuck, ThrusterLoss, ThrustReduced
 from tests.utils.pods import pods
 
-ONSET_S = 20.0
+ONSET_S, FAULT_S = 20.0, 5.0
 
 
 def judged(monitor, samples):
-    """The monitor's condition at every instant, fed as the runner feeds it."""
+    """The monitor's condition at every instant, fed as the runner feeds it in lockstep."""
     conditions = []
     for t, state, cmd in samples:
         monitor.state(state)
-        conditions.append(monitor.check(t))
+        conditions.append(monitor.check(t, "max"))
         monitor.command(cmd)
     return conditions
 
@@ -45,20 +45,19 @@ def test_a_healthy_pod_raises_nothing(monitor):
     ],
 )
 def test_a_faulty_pod_raises_within_two_seconds_and_rectifies_when_it_answers(monitor, fault, says):
-    conditions = judged(monitor, pods(ONSET_S + 5.0, fault, ONSET_S))
+    conditions = judged(monitor, pods(ONSET_S + 15.0, fault, ONSET_S, end_s=ONSET_S + FAULT_S))
     t = raised_at(conditions)
     assert t is not None and ONSET_S < t <= ONSET_S + 2.0
     raised = next(c for c in conditions if c.raised)
     assert raised.severity == "alarm" and raised.text.startswith(says) and raised.text.endswith(".")
-    # The fault ends at ONSET_S + 5 s: the same pods sail on healthy and the condition rectifies.
-    healthy = judged(monitor, ((t + ONSET_S + 5.1, s, c) for t, s, c in pods(10.0)))
-    assert not healthy[-1].raised
-    assert raised_at(healthy[round((MONITOR_CLEAR_S + 1.0) / 0.1) :]) is None
+    rectified = next(c for c in conditions if c.t > t and not c.raised)
+    assert ONSET_S + FAULT_S + MONITOR_CLEAR_S <= rectified.t <= ONSET_S + FAULT_S + MONITOR_CLEAR_S + 1.0
+    assert raised_at(c for c in conditions if c.t > rectified.t) is None
 
 
 def test_a_reduced_pod_says_its_share():
     conditions = judged(ThrustMonitor(1), pods(ONSET_S + 3.0, ThrustReduced(pod=1, factor=0.3), ONSET_S))
     text = next(c.text for c in conditions if c.raised)
-    share = re.fullmatch(r"The aft thruster delivers \d+ N of the \d+ N its commands ask for \((\d+)%\)\.", text)
-    # Raised half a second in, while its propeller still runs down towards 30 %.
-    assert share is not None and 30 <= int(share[1]) <= 40
+    share = re.fullmatch(r"The aft thruster delivers \d+ N of the at least \d+ N commanded \((\d+)%\)\.", text)
+    # Raised within half a second, while its propeller still runs down towards 30 % of the force asked.
+    assert share is not None and 30 <= int(share[1]) <= 60
