@@ -188,23 +188,24 @@ solution decimetres; a quarter of the metre of water a docking leaves
 NAV_HEADING_STD = math.radians(1.0)
 """Choice: the same for the heading, rad: ten times a GNSS compass's 0.1 deg (sim.config)."""
 
-ACTUATOR_LATENCY_S = 0.1
+ACTUATOR_LATENCY_S = 0.2
 """Choice: wall seconds an actuator command may take from the DP node to the thrusters at numeric
 time scales, so a monitor takes any command of the last ACTUATOR_LATENCY_S x scale of sim time as
 possibly the one in force: at x10 the DP node's commands have arrived up to 0.05 s of wall time
-(0.45 s of sim time) late under load (sim.config.COMMAND_LATENCY_S), twice that here. In lockstep
+(0.45 s of sim time) late under load (sim.config.COMMAND_LATENCY_S), four times that here, as a
+loaded machine (another suite beside an x10 run) raised a healthy azimuth at 0.1 s. In lockstep
 ('max') the command of an instant acts from that instant, and this is 0."""
 
-AZIMUTH_WINDOW_S = 0.5
+AZIMUTH_WINDOW_S = 0.4
 """Choice: sim seconds (plus the command latency) over which a pod's azimuth must have stood still
 while every command was away from it for it not to follow: a healthy servo (a proportional loop of
-gain 5 1/s, vessel/params.yaml) closes 92 % of an error in that time, or slews at 35 deg/s."""
+gain 5 1/s, vessel/params.yaml) closes 86 % of an error in that time, or slews at 35 deg/s."""
 
 AZIMUTH_ERROR_RAD = math.radians(1.5)
 """Choice: how far every command of the window must be from where the azimuth stands, which must
 have moved less than half of it: three times the 0.5 deg jitter of DP's commands on noisy navigation.
 On a straight leg a stuck pod's command drifts from it by about a degree a second, so the smaller
-this, the sooner it is found there (Ravnkloa transit, measured: 3 deg 3.3 s, 2 deg 2.4 s, 1.5 deg 1.85 s); while
+this, the sooner it is found there (Ravnkloa transit, measured: 3 deg 3.3 s, 2 deg 2.4 s, 1.5 deg 1.75 s); while
 the vessel turns, its commands slew and any of these finds it within 0.6 s."""
 
 THRUST_WINDOW_S = 1.0

@@ -36,16 +36,23 @@ class AzimuthMonitor(Monitor):
         self._angles.add(state.t, state.thrusters[self.pod].azimuth)
 
     def check(self, now: float, time_scale: TimeScale) -> Condition:
-        start = now - window_s(AZIMUTH_WINDOW_S, time_scale)
-        commands, angles = self._commands.since(start), self._angles.since(start)
-        symptom = None
-        if commands and angles:
-            at = angles[-1]
-            away = min(abs(wrap_angle(c - at)) for c in commands)
-            moved = max(abs(wrap_angle(a - at)) for a in angles)
-            if away > AZIMUTH_ERROR_RAD and moved < AZIMUTH_ERROR_RAD / 2:
-                symptom = (
-                    f"The {POD_NAMES[self.pod]} thruster's azimuth does not follow its command: it stands at "
-                    f"{math.degrees(at):.0f} deg, commanded {math.degrees(commands[-1]):.0f} deg."
-                )
+        """Judged at the newest state heard, against the commands sent by then: a state that comes
+        late (a loaded machine) must not meet commands it could not yet have answered."""
+        end, symptom = self._angles.last_t, None
+        if end is not None:
+            start = end - window_s(AZIMUTH_WINDOW_S, time_scale)
+            commands, angles = self._commands.between(start, end, acted=True), self._angles.between(start, end)
+            if commands and angles:
+                symptom = self._symptom(commands, angles)
         return self._judge(now, symptom)
+
+    def _symptom(self, commands: list[float], angles: list[float]) -> str | None:
+        at = angles[-1]
+        away = min(abs(wrap_angle(c - at)) for c in commands)
+        moved = max(abs(wrap_angle(a - at)) for a in angles)
+        if away <= AZIMUTH_ERROR_RAD or moved >= AZIMUTH_ERROR_RAD / 2:
+            return None
+        return (
+            f"The {POD_NAMES[self.pod]} thruster's azimuth does not follow its command: it stands at "
+            f"{math.degrees(at):.0f} deg, commanded {math.degrees(commands[-1]):.0f} deg."
+        )

@@ -25,18 +25,22 @@ class ThrustMonitor(Monitor):
         super().__init__(THRUST_DWELL_S, MONITOR_CLEAR_S)
         self.pod, self.key, self.force_max = pod, f"thrust/{pod}", p.thrusters.force_max
         self._commands = Window()
-        self._delivered: float | None = None
+        self._delivered: tuple[float, float] | None = None  # (t, N) of the newest state
 
     def command(self, cmd: ActuatorCmd) -> None:
         self._commands.add(cmd.t, min(cmd.thrusters[self.pod].force, self.force_max))
 
     def state(self, state: ActuatorState) -> None:
-        self._delivered = state.thrusters[self.pod].force
+        self._delivered = (state.t, state.thrusters[self.pod].force)
 
     def check(self, now: float, time_scale: TimeScale) -> Condition:
-        commands = self._commands.since(now - window_s(THRUST_WINDOW_S, time_scale))
-        delivered, symptom = self._delivered, None
-        if commands and delivered is not None and (least := min(commands)) >= THRUST_MIN_N:
+        """Judged at the newest state heard, against the commands sent by then (as the azimuths are)."""
+        symptom = None
+        if self._delivered is None:
+            return self._judge(now, symptom)
+        t, delivered = self._delivered
+        commands = self._commands.between(t - window_s(THRUST_WINDOW_S, time_scale), t, acted=True)
+        if commands and (least := min(commands)) >= THRUST_MIN_N:
             if delivered < THRUST_RATIO * least:
                 symptom = (
                     f"The {POD_NAMES[self.pod]} thruster delivers {delivered:.0f} N of the at least "

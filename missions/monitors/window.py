@@ -2,7 +2,7 @@
 monitors (missions.monitors.azimuth, .thrust) hold their pods' commands and states against each other.
 
     window_s(judged_s, time_scale) -> s      judged_s and the commands' latency at the time scale
-    Window().add(t, value); .since(start) -> [value] | None
+    Window().add(t, value); .between(start, end, acted=False) -> [value] | None; .last_t
 """
 
 from __future__ import annotations
@@ -30,10 +30,16 @@ class Window:
             self.samples.clear()
         self.samples.append((t, value))
 
-    def since(self, start: float) -> list[float] | None:
-        """The values in force from `start` on, or None if the samples do not reach back that far."""
+    @property
+    def last_t(self) -> float | None:
+        return self.samples[-1][0] if self.samples else None
+
+    def between(self, start: float, end: float, acted: bool = False) -> list[float] | None:
+        """The values in force from `start` to `end`, or None if the samples do not reach back that far.
+        `acted`: only those that acted before `end` (a command sent at `end` has not moved anything yet)."""
         while len(self.samples) > 1 and self.samples[1][0] <= start + EPS_S:
             self.samples.popleft()
         if not self.samples or self.samples[0][0] > start + EPS_S:
             return None
-        return [v for _, v in self.samples]
+        last = end - EPS_S if acted else end + EPS_S
+        return [v for t, v in self.samples if t <= last]
