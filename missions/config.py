@@ -196,6 +196,12 @@ possibly the one in force: at x10 the DP node's commands have arrived up to 0.05
 loaded machine (another suite beside an x10 run) raised a healthy azimuth at 0.1 s. In lockstep
 ('max') the command of an instant acts from that instant, and this is 0."""
 
+COMMAND_FRESH_S = 0.3
+"""Choice: an actuator command older than this (plus the latency at numeric time scales) at the
+instant judged is not in force, and the actuator monitors judge nothing: the thruster driver stops
+on its own timeout (0.5 s in the simulator, sim.config.COMMAND_TIMEOUT_S), and a pod idle for want
+of commands (a DP node that hangs) is not a faulty pod; the DP node commands every 0.1 s."""
+
 AZIMUTH_WINDOW_S = 0.4
 """Choice: sim seconds (plus the command latency) over which a pod's azimuth must have stood still
 while every command was away from it for it not to follow: a healthy servo (a proportional loop of

@@ -17,7 +17,7 @@ import math
 from bus.messages import ActuatorCmd, ActuatorState, TimeScale
 from missions.config import AZIMUTH_ERROR_RAD, AZIMUTH_WINDOW_S, MONITOR_CLEAR_S
 from missions.monitors.condition import Condition, Monitor
-from missions.monitors.window import Window, window_s
+from missions.monitors.window import Window, commanding, window_s
 from vessel.angles import wrap_angle
 
 POD_NAMES = ("fore", "aft")
@@ -37,9 +37,10 @@ class AzimuthMonitor(Monitor):
 
     def check(self, now: float, time_scale: TimeScale) -> Condition:
         """Judged at the newest state heard, against the commands sent by then: a state that comes
-        late (a loaded machine) must not meet commands it could not yet have answered."""
+        late (a loaded machine) must not meet commands it could not yet have answered. Without a
+        command in force (window.commanding) nothing is judged."""
         end, symptom = self._angles.last_t, None
-        if end is not None:
+        if end is not None and commanding(self._commands, end, time_scale):
             start = end - window_s(AZIMUTH_WINDOW_S, time_scale)
             commands, angles = self._commands.between(start, end, acted=True), self._angles.between(start, end)
             if commands and angles:

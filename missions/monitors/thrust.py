@@ -16,7 +16,7 @@ from bus.messages import ActuatorCmd, ActuatorState, TimeScale
 from missions.config import MONITOR_CLEAR_S, THRUST_DWELL_S, THRUST_MIN_N, THRUST_RATIO, THRUST_WINDOW_S
 from missions.monitors.azimuth import POD_NAMES
 from missions.monitors.condition import Condition, Monitor
-from missions.monitors.window import Window, window_s
+from missions.monitors.window import Window, commanding, window_s
 from vessel.params import PARAMS, VesselParams
 
 
@@ -34,9 +34,10 @@ class ThrustMonitor(Monitor):
         self._delivered = (state.t, state.thrusters[self.pod].force)
 
     def check(self, now: float, time_scale: TimeScale) -> Condition:
-        """Judged at the newest state heard, against the commands sent by then (as the azimuths are)."""
+        """Judged at the newest state heard, against the commands sent by then, while one is in
+        force (as the azimuths are)."""
         symptom = None
-        if self._delivered is None:
+        if self._delivered is None or not commanding(self._commands, self._delivered[0], time_scale):
             return self._judge(now, symptom)
         t, delivered = self._delivered
         commands = self._commands.between(t - window_s(THRUST_WINDOW_S, time_scale), t, acted=True)

@@ -2,6 +2,7 @@
 monitors (missions.monitors.azimuth, .thrust) hold their pods' commands and states against each other.
 
     window_s(judged_s, time_scale) -> s      judged_s and the commands' latency at the time scale
+    commanding(commands, end, time_scale)    whether a command is in force at `end` (COMMAND_FRESH_S)
     Window().add(t, value); .between(start, end, acted=False) -> [value] | None; .last_t
 """
 
@@ -11,7 +12,7 @@ from collections import deque
 
 from bus.messages import TimeScale
 from bus.ticks import EPS_S, sim_seconds_at_least
-from missions.config import ACTUATOR_LATENCY_S
+from missions.config import ACTUATOR_LATENCY_S, COMMAND_FRESH_S
 
 
 def window_s(judged_s: float, time_scale: TimeScale) -> float:
@@ -43,3 +44,9 @@ class Window:
             return None
         last = end - EPS_S if acted else end + EPS_S
         return [v for t, v in self.samples if t <= last]
+
+
+def commanding(commands: Window, end: float, time_scale: TimeScale) -> bool:
+    """Whether the newest command is recent enough at `end` to be in force (COMMAND_FRESH_S)."""
+    last = commands.last_t
+    return last is not None and end - last <= window_s(COMMAND_FRESH_S, time_scale)

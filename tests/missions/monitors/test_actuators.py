@@ -61,3 +61,16 @@ def test_a_reduced_pod_says_its_share():
     share = re.fullmatch(r"The aft thruster delivers \d+ N of the at least \d+ N commanded \((\d+)%\)\.", text)
     # Raised within half a second, while its propeller still runs down towards 30 % of the force asked.
     assert share is not None and 30 <= int(share[1]) <= 60
+
+
+@pytest.mark.parametrize("monitor", [AzimuthMonitor(0), ThrustMonitor(0)])
+def test_a_pod_idle_for_want_of_commands_is_not_faulty(monitor):
+    """A DP node that hangs: its last command stays in the window, but the thrusters stop on their own
+    timeout (here a thruster_loss stands for it) and nothing is judged without a command in force."""
+    conditions = []
+    for t, state, cmd in pods(ONSET_S + 10.0, ThrusterLoss(pod=0), ONSET_S):
+        monitor.state(state)
+        conditions.append(monitor.check(t, "max"))
+        if t < ONSET_S:
+            monitor.command(cmd)
+    assert raised_at(conditions) is None
