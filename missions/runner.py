@@ -45,7 +45,7 @@ import math
 import threading
 import uuid
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from shapely.geometry import MultiPolygon, Polygon
@@ -504,8 +504,10 @@ class MissionRunner:
         return self._vessel(vessel).monitors
 
     def operator_link(self, vessel: str, t_wall: float, operators: int) -> None:
-        """The backend's count of the vessel's operator consoles at wall time t_wall (missions.monitors.link)."""
-        self._said(vessel, self._vessel(vessel).monitors.check_link(t_wall, operators))
+        """The backend's count of the vessel's operator consoles at wall time t_wall (missions.monitors.link);
+        a change is said at the bus time now, as every other monitor's."""
+        changed = self._vessel(vessel).monitors.check_link(t_wall, operators)
+        self._said(vessel, [replace(c, t=self._now) for c in changed])
 
     def _check_monitors(self, vessel: str, now: float) -> None:
         """Judge the vessel's monitors at the clock's instant `now`, whose observations are in."""

@@ -181,6 +181,9 @@ def test_the_operator_link_is_an_alarm_once_every_operator_console_has_gone(clie
     print(alarms(client))
     assert (alarm["source"], alarm["severity"]) == ("monitor", "warning")
     assert alarm["text"] == "No operator console has been connected for 0.2 s."
+    assert (
+        alarm["raised_t"] <= services.runner.nav(V).t
+    )  # bus time, as every alarm's, not the wall time it is judged on
     with client.websocket_connect(f"/api/v1/ws/telemetry?vessel={V}&token={OPERATOR}") as ws:
         rectified = next_alarm(ws, state="rectified_unacknowledged")
         assert rectified["id"] == alarm["id"]
