@@ -20,11 +20,12 @@ class LinkMonitor(Monitor):
 
     def __init__(self) -> None:
         super().__init__(LINK_LOST_S, 0.0)
-        self._had_operator = False
+        self.had_operator = False
+        """an operator console has been counted connected (at a look of the backend's health watch)"""
 
     def check(self, t: float, operators: int) -> Condition:
-        self._had_operator |= operators > 0
+        self.had_operator |= operators > 0
         symptom = None
-        if self._had_operator and operators == 0:
+        if self.had_operator and operators == 0:
             symptom = f"No operator console has been connected for {self.raise_s:g} s."
         return self._judge(t, symptom)

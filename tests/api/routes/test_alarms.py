@@ -169,10 +169,12 @@ def test_the_operator_link_is_an_alarm_once_every_operator_console_has_gone(clie
     """The link monitor counts operator consoles only (an observer's is none) on the health watch's
     wall-time looks; its dwell is shortened here from LINK_LOST_S to a fifth of a second."""
     services = client.app.state.services
-    services.runner.monitors(V).link.raise_s = 0.2
+    link = services.runner.monitors(V).link
+    link.raise_s = 0.2
     with client.websocket_connect(f"/api/v1/ws/telemetry?vessel={V}&token={OPERATOR}") as ws:
         ws.receive_text()
         wait_for(lambda: services.broadcaster.operators(V) == 1, what="the operator console counted")
+        wait_for(lambda: link.had_operator, what="a look of the health watch to count it")
         with client.websocket_connect(f"/api/v1/ws/telemetry?vessel={V}&token={OBSERVER}") as watcher:
             watcher.receive_text()
             assert services.broadcaster.operators(V) == 1
