@@ -10,7 +10,9 @@ multiprocessing's fork server, a fresh interpreter that has imported the `preloa
 from the server itself, whose Zenoh and CasADi threads a fork would copy mid-flight). A worker so starts
 in milliseconds, and a server that is never asked for a plan never pays for one. More than `max_waiting`
 plans waiting, or a worker that dies, is PlannersUnavailable (a 503 with a sentence and Retry-After); a
-dead worker's pool is replaced.
+dead worker's pool is replaced. A server that dies however it dies (a crash, a `kill -9`) takes its
+workers and their fork server with it: neither notices on its own, and a plan running on for nobody
+takes the CPU the vessel side shares.
 """
 
 from __future__ import annotations
@@ -19,6 +21,9 @@ import asyncio
 import logging
 import multiprocessing
 import os
+import select
+import signal
+import threading
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -75,7 +80,7 @@ class PlanPool:
                 self.workers,
                 mp_context=context,
                 initializer=_start_worker,
-                initargs=(PLAN_NICENESS, logging.getLogger().getEffectiveLevel()),
+                initargs=(PLAN_NICENESS, logging.getLogger().getEffectiveLevel(), os.getpid()),
             )
         return self._executor
 
@@ -96,7 +101,22 @@ class PlanPool:
             executor.shutdown(wait=True, cancel_futures=True)
 
 
-def _start_worker(niceness: int, log_level: int) -> None:
-    """Each worker: a lower CPU priority than the vessel side's, and the server's log level to stderr."""
+def _start_worker(niceness: int, log_level: int, server_pid: int) -> None:
+    """Each worker: a lower CPU priority than the vessel side's, the server's log level to stderr, and
+    an end when the server's process ends."""
     os.nice(niceness)
     logging.basicConfig(level=log_level, format="%(asctime)s %(levelname)s planner-worker %(name)s: %(message)s")
+    watch = threading.Thread(target=_end_with, args=(server_pid, os.getppid()), name="end-with-server", daemon=True)
+    watch.start()
+
+
+def _end_with(server_pid: int, fork_server_pid: int) -> None:
+    """Wait for the server's process to end, then end the fork server (this worker's parent, unless
+    another worker ended it first) and this worker."""
+    try:
+        select.select([os.pidfd_open(server_pid)], [], [])
+    except ProcessLookupError:
+        pass  # it ended before we looked
+    if os.getppid() == fork_server_pid:
+        os.kill(fork_server_pid, signal.SIGTERM)
+    os._exit(0)
