@@ -141,7 +141,9 @@ def test_dp_node_killed_in_transit_stops_the_vessel_and_is_seen(tmp_path):
         wait_for(lambda: f.state()["t"] > restarted + 40.0, timeout_s=20, what="40 s of sim time")
         held = f.state()
         assert math.dist((held["pose"]["north"], held["pose"]["east"]), (pose["north"], pose["east"])) < 3.0
-        assert speed(held) < 0.05 and held["mode"] == "idle"
+        assert held["mode"] == "idle"
+        # Held: within 0.5 m over 10 s, a mean speed under 0.05 m/s (one sample's estimated speed carries
+        # the observer's noise: 0.058 m/s once in CI-like runs of a vessel at rest).
         wait_for(lambda: f.state()["t"] > held["t"] + 10.0, timeout_s=10, what="10 s more of sim time")
         still = f.state()
         assert (
