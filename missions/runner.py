@@ -75,7 +75,7 @@ from bus.messages import (
     Wind,
 )
 from bus.session import Bus
-from bus.ticks import EPS_S, Participant, sim_seconds_at_least
+from bus.ticks import EPS_S, Participant
 from control.config import LOOP_PERIOD_S
 from control.wire import to_reference
 from maps.harbour import HarbourMap
@@ -85,6 +85,7 @@ from missions.metrics import Metrics
 from missions.mission import Mission, MissionEvent
 from missions.monitors.board import VesselMonitors
 from missions.monitors.condition import Condition
+from missions.monitors.navigation import nav_lost_after_s
 from missions.perception import Perception
 from missions.phases import Context, Refusal
 from missions.planning import Planners, PlanWorker
@@ -143,7 +144,6 @@ class MissionRunner:
         self._metrics: dict[str, Metrics] = {}
         self._lock = threading.RLock()
         self._now = 0.0
-        self._nav_lost_after_s = config.NAV_LOST_AFTER_S  # at the clock's time scale (config.NAV_LATENCY_S)
         self._wind_ne = np.zeros(2)
         self._time_scale: TimeScale = "max"  # the clock's, as last heard
         self._obstacles = MultiPolygon()  # the world's unmapped ones: ground truth, for the metrics only
@@ -454,9 +454,6 @@ class MissionRunner:
             self.worker.wait_due(clock.t + LOOP_PERIOD_S, keepalive=self.lockstep.keepalive)
         with self._lock:
             self._now = clock.t
-            self._nav_lost_after_s = sim_seconds_at_least(
-                config.NAV_LOST_AFTER_S, config.NAV_LATENCY_S, clock.time_scale
-            )
             self._time_scale = clock.time_scale
             for vessel in self._vessels:
                 self._check_monitors(vessel, clock.t)
@@ -483,7 +480,8 @@ class MissionRunner:
         if v.nav is not None:
             metrics.update(v.nav, v.actuators, self._obstacles)
         mission.ctx.lockstep, mission.ctx.wind_ne, mission.ctx.traffic = lockstep, self._wind_ne, traffic
-        mission.ctx.obstacle_points, mission.ctx.nav_lost_after_s = v.perception.points, self._nav_lost_after_s
+        mission.ctx.obstacle_points = v.perception.points
+        mission.ctx.nav_lost_after_s = nav_lost_after_s(self._time_scale)
         try:
             setpoint = mission.tick(now, v.nav)
         except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold

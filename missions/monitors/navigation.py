@@ -29,6 +29,12 @@ from missions.monitors.condition import Condition, Monitor
 AIDING = {"lost": "lost (no valid fix)", "rejected": "rejected by the observer's gate (a jump)"}
 
 
+def nav_lost_after_s(time_scale: TimeScale) -> float:
+    """How long navigation may be silent before it is lost at this time scale: NAV_LOST_AFTER_S of sim
+    time, never less than NAV_LATENCY_S of wall time (bus.ticks.sim_seconds_at_least)."""
+    return sim_seconds_at_least(NAV_LOST_AFTER_S, NAV_LATENCY_S, time_scale)
+
+
 class NavigationMonitor(Monitor):
     key = "navigation"
 
@@ -40,8 +46,7 @@ class NavigationMonitor(Monitor):
         self._nav = nav
 
     def check(self, now: float, time_scale: TimeScale) -> Condition:
-        silent_after_s = sim_seconds_at_least(NAV_LOST_AFTER_S, NAV_LATENCY_S, time_scale)
-        return self._judge(now, self._symptom(now, silent_after_s))
+        return self._judge(now, self._symptom(now, nav_lost_after_s(time_scale)))
 
     def _symptom(self, now: float, silent_after_s: float) -> str | None:
         nav = self._nav
