@@ -100,6 +100,10 @@ def running(pid: int) -> bool:
         return False
 
 
+def position(state: dict) -> tuple[float, float]:
+    return state["pose"]["north"], state["pose"]["east"]
+
+
 def speed(state: dict) -> float:
     return math.hypot(state["velocity"]["u"], state["velocity"]["v"])
 
@@ -133,23 +137,23 @@ def test_dp_node_killed_in_transit_stops_the_vessel_and_is_seen(tmp_path):
         pose = stopped["pose"]
         assert hull_in_water(harbour, (pose["north"], pose["east"], math.radians(pose["heading_deg"])))
         assert pose["north"] < -55.0  # it stopped short of where the leg was going, not past it
-        # The supervisor restarts the node, which holds the pose where it began: the vessel may have coasted
-        # a little past it (the restart can come before the vessel is at rest), and is brought back and held.
+        # The supervisor restarts the node, which holds the pose where it began: about where the vessel is
+        # when the node is seen alive again, which may be before it came to rest (it then overshoots that
+        # pose by up to 2 m and swings back over some 40 s with Paper E's gains; the first sample under
+        # 0.05 m/s can be such a swing's far end, 3.2 m from the hold once in CI).
         wait_for(lambda: (c := f.component("control"))["alive"] and c["restarts"] >= 1, timeout_s=20, what="restart")
+        began = f.state()
         assert any(e["source"] == "supervisor" and "Restarted the DP node" in e["message"] for e in f.events())
-        restarted = f.state()["t"]
-        wait_for(lambda: f.state()["t"] > restarted + 40.0, timeout_s=20, what="40 s of sim time")
+        wait_for(lambda: f.state()["t"] > began["t"] + 40.0, timeout_s=20, what="40 s of sim time")
         held = f.state()
-        assert math.dist((held["pose"]["north"], held["pose"]["east"]), (pose["north"], pose["east"])) < 3.0
+        print(f"held {math.dist(position(began), position(held)):.2f} m from where the restart was seen")
+        assert math.dist(position(held), position(began)) < 3.0
         assert held["mode"] == "idle"
         # Held: within 0.5 m over 10 s, a mean speed under 0.05 m/s (one sample's estimated speed carries
         # the observer's noise: 0.058 m/s once in CI-like runs of a vessel at rest).
         wait_for(lambda: f.state()["t"] > held["t"] + 10.0, timeout_s=10, what="10 s more of sim time")
         still = f.state()
-        assert (
-            math.dist((still["pose"]["north"], still["pose"]["east"]), (held["pose"]["north"], held["pose"]["east"]))
-            < 0.5
-        )
+        assert math.dist(position(still), position(held)) < 0.5
 
 
 def test_simulator_killed_makes_navigation_stale_and_fails_the_mission(tmp_path):

@@ -17,7 +17,7 @@ import math
 from bus.messages import ActuatorCmd, ActuatorState, TimeScale
 from missions.config import AZIMUTH_ERROR_RAD, AZIMUTH_WINDOW_S, MONITOR_CLEAR_S
 from missions.monitors.condition import Condition, Monitor
-from missions.monitors.window import Window, commanding, window_s
+from missions.monitors.window import Window, commanding, commands_in_force, late_s, window_s
 from vessel.angles import wrap_angle
 
 POD_NAMES = ("fore", "aft")
@@ -30,7 +30,7 @@ class AzimuthMonitor(Monitor):
         self._commands, self._angles = Window(), Window()
 
     def command(self, cmd: ActuatorCmd) -> None:
-        self._commands.add(cmd.t, cmd.thrusters[self.pod].azimuth)
+        self._commands.add(cmd.t, cmd.thrusters[self.pod].azimuth, late_s(cmd.t, self._angles.last_t))
 
     def state(self, state: ActuatorState) -> None:
         self._angles.add(state.t, state.thrusters[self.pod].azimuth)
@@ -42,7 +42,8 @@ class AzimuthMonitor(Monitor):
         end, symptom = self._angles.last_t, None
         if end is not None and commanding(self._commands, end, time_scale):
             start = end - window_s(AZIMUTH_WINDOW_S, time_scale)
-            commands, angles = self._commands.between(start, end, acted=True), self._angles.between(start, end)
+            commands = commands_in_force(self._commands, start, end, time_scale)
+            angles = self._angles.between(start, end)
             if commands and angles:
                 symptom = self._symptom(commands, angles)
         return self._judge(now, symptom)

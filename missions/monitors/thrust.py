@@ -16,7 +16,7 @@ from bus.messages import ActuatorCmd, ActuatorState, TimeScale
 from missions.config import MONITOR_CLEAR_S, THRUST_DWELL_S, THRUST_MIN_N, THRUST_RATIO, THRUST_WINDOW_S
 from missions.monitors.azimuth import POD_NAMES
 from missions.monitors.condition import Condition, Monitor
-from missions.monitors.window import Window, commanding, window_s
+from missions.monitors.window import Window, commanding, commands_in_force, late_s, window_s
 from vessel.params import PARAMS, VesselParams
 
 
@@ -28,7 +28,8 @@ class ThrustMonitor(Monitor):
         self._delivered: tuple[float, float] | None = None  # (t, N) of the newest state
 
     def command(self, cmd: ActuatorCmd) -> None:
-        self._commands.add(cmd.t, min(cmd.thrusters[self.pod].force, self.force_max))
+        feedback_t = None if self._delivered is None else self._delivered[0]
+        self._commands.add(cmd.t, min(cmd.thrusters[self.pod].force, self.force_max), late_s(cmd.t, feedback_t))
 
     def state(self, state: ActuatorState) -> None:
         self._delivered = (state.t, state.thrusters[self.pod].force)
@@ -40,7 +41,7 @@ class ThrustMonitor(Monitor):
         if self._delivered is None or not commanding(self._commands, self._delivered[0], time_scale):
             return self._judge(now, symptom)
         t, delivered = self._delivered
-        commands = self._commands.between(t - window_s(THRUST_WINDOW_S, time_scale), t, acted=True)
+        commands = commands_in_force(self._commands, t - window_s(THRUST_WINDOW_S, time_scale), t, time_scale)
         if commands and (least := min(commands)) >= THRUST_MIN_N:
             if delivered < THRUST_RATIO * least:
                 symptom = (

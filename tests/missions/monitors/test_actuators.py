@@ -5,14 +5,17 @@ sim.faults, rectified once the pod answers again."""
 from __future__ import annotations
 
 import re
+from typing import ClassVar
 
 import pytest
 
 from missions.config import MONITOR_CLEAR_S
 from missions.monitors.azimuth import AzimuthMonitor
 from missions.monitors.thrust import ThrustMonitor
-from sim.faults import AzimuthStuck, ThrusterLoss, ThrustReduced
-from tests.utils.pods import pods
+from sim.faults import AzimuthStuck, Fault, ThrusterLoss, ThrustReduced
+from sim.plant import SimState, ThrusterCmd
+from sim.simulator import command_limits
+from tests.utils.pods import PERIOD_S, pods
 
 ONSET_S, FAULT_S = 20.0, 5.0
 
@@ -73,4 +76,35 @@ def test_a_pod_idle_for_want_of_commands_is_not_faulty(monitor):
         conditions.append(monitor.check(t, "max"))
         if t < ONSET_S:
             monitor.command(cmd)
+    assert raised_at(conditions) is None
+
+
+class Stopped(Fault):
+    """The thrusters' own command timeout: no force, and the azimuths stay where they stand."""
+
+    kind: ClassVar[str] = "stopped"
+
+    def thrusters(self, cmd: ThrusterCmd, state: SimState) -> ThrusterCmd:
+        return ThrusterCmd(azimuth=(float(state.azimuth[0]), float(state.azimuth[1])))
+
+
+@pytest.mark.parametrize("time_scale", ["max", 4.0])
+@pytest.mark.parametrize("monitor", [AzimuthMonitor(0), AzimuthMonitor(1), ThrustMonitor(0), ThrustMonitor(1)])
+def test_a_dp_node_that_wakes_from_a_hang_is_judged_on_its_new_commands_only(monitor, time_scale):
+    """Hung, it sends nothing, and the simulator stops the pods once its last command is older than
+    their timeout; woken, it first sends the backlog of the ticks it slept through (stamped then), which
+    the pods never act on, being late: the pods start again from a stop on its new commands (the
+    console raised both pods' thrust and an azimuth when a DP node woke from SIGSTOP)."""
+    timeout_s, _ = command_limits(time_scale, tick_s=PERIOD_S)
+    conditions, backlog = [], []
+    for t, state, cmd in pods(ONSET_S + 15.0, Stopped(), ONSET_S + timeout_s, end_s=ONSET_S + FAULT_S):
+        monitor.state(state)
+        conditions.append(monitor.check(t, time_scale))
+        if ONSET_S <= t < ONSET_S + FAULT_S:
+            backlog.append(cmd)
+            continue
+        for late in backlog:
+            monitor.command(late)
+        backlog.clear()
+        monitor.command(cmd)
     assert raised_at(conditions) is None
