@@ -52,6 +52,7 @@ services:
       FERRY_OPERATOR_TOKEN: ${FERRY_OPERATOR_TOKEN:?set FERRY_OPERATOR_TOKEN}
       FERRY_OBSERVER_TOKEN: ${FERRY_OBSERVER_TOKEN:?set FERRY_OBSERVER_TOKEN}
       FERRY_DATA_DIR: /data
+      FERRY_LINK_ACTION: ${FERRY_LINK_ACTION:-continue}
     ports: ["8000:8000", "8080:8080"]
     volumes: ["ferry-data:/data"]
 

@@ -98,7 +98,9 @@ class Services:
         services.authority = CommandAuthority(settings.control_lease_s)
         services.alarms = Alarms(db, services._clock_t)
         services.alarms.listeners.append(services._send_alarm)
-        services.runner = MissionRunner(bus, harbour, default_planners(harbour), settings.vessels)
+        services.runner = MissionRunner(
+            bus, harbour, default_planners(harbour), settings.vessels, link_action=settings.link_action
+        )
         services.archive = MissionArchive(db, bus, services.runner, settings.vessels, settings.data_dir)
         services.runner.on_transition.append(services._announce)
         services.health = HealthWatch(bus, settings.vessels, services._on_health, services._on_lost)

@@ -94,6 +94,17 @@ the runner waits for its instant's navigation) and at x1 and below the limit sta
 NAV_LOST_FAIL_S = 30.0
 """Choice: navigation lost for this long fails the mission (the vessel keeps holding)."""
 
+HOLD_FAIL_S = 120.0
+"""Choice: sim seconds a Hold (missions.responses) may last before the mission fails, the vessel still
+holding: long enough for a GNSS fix to recover or a squall to pass, short enough that passengers are
+not kept at sea on a fault that stays."""
+
+NAV_HOLD_AFTER_S = 8.0
+"""Choice: sim seconds a navigation condition lasts before the crossing holds for it: the observer
+coasts on the IMU through a brief GNSS outage or jump (issue 18 rides through 5 s jumps) and takes a
+lasting offset for the truth after navigation.config.ACCEPT_AFTER_S (10 s), so the vessel stops
+making way before then."""
+
 PHASE_TIMEOUT_S = {"undock": 300.0, "dock": 300.0, "reorient": 180.0, "connect": 300.0}
 """Choice: sim seconds a phase may take to arrive before the mission fails (waiting after that for the
 next phase to admit it, as for a transit's plan, does not count). A transit may take its planned

@@ -9,6 +9,7 @@
 For Paper H's trial (legs Undock, Transit1, Reorient, Transit2, Dock) the declaration reads
 
     crossing (parallel)
+      faults:    clear <-> hold     (a monitor's condition holds the vessel; missions.responses)
       phase:     ready -> undock -> transit_1 -> reorient -> transit_2 -> dock -> finished
                  undock -blocked-> connect -> transit_1          (Paper H Fig. 8's alternative branch)
       planning:  idle -> plan_transit_1 -> plan_transit_2 -> planned   (runs while the vessel undocks)
@@ -46,6 +47,9 @@ DOCKING_KINDS = (LegKind.UNDOCK, LegKind.DOCK)
 TOP_LEVEL = {"safe_mode": "SafeMode", "failed": "Failed"}
 PHASE_STATES = {"ready": "Ready", "finished": "Finished", "connect": "Connect"}
 WATCHDOG_STATES = {"nav_lost": "NavLost"}
+FAULT_STATES = {"hold": "Hold"}
+"""The faults region comes first among the crossing's: a Hold is the mission's state, the phase it
+interrupted the next of its active states."""
 
 
 class _ReboundTrigger(logging.Filter):
@@ -88,6 +92,12 @@ def mission_states(legs: tuple[Leg, ...]) -> list:
             "name": "crossing",
             "on_exit": "leave_crossing",
             "parallel": [
+                {
+                    "name": "faults",
+                    "initial": "clear",
+                    "children": ["clear", "hold"],
+                    "transitions": [["hold", "clear", "hold"], ["resume", "hold", "clear"]],
+                },
                 {"name": "phase", "initial": "ready", "children": phase, "transitions": _phase_transitions(legs)},
                 {
                     "name": "planning",
@@ -144,10 +154,10 @@ def build(model, legs: tuple[Leg, ...]) -> Machine:
 
 
 def api_names(machine_states, legs: tuple[Leg, ...]) -> list[str]:
-    """CONTRACT.md names of the active leaves, the phase (or top-level state) first, then any planning
+    """CONTRACT.md names of the active leaves: a Hold, the phase (or top-level state), then any planning
     state and watchdog alarm; idle regions are not listed."""
     names = {leg.state: leg.name for leg in legs} | {leg.plan_state: leg.plan_name for leg in legs}
-    names |= TOP_LEVEL | PHASE_STATES | WATCHDOG_STATES
+    names |= TOP_LEVEL | PHASE_STATES | WATCHDOG_STATES | FAULT_STATES
     leaves = machine_states if isinstance(machine_states, list) else [machine_states]
     return [
         names[path.split(".")[2] if path.startswith("crossing.") else path]

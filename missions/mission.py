@@ -4,6 +4,7 @@
         .start(now, nav) -> Refusal | None  Ready -> under way (the machine's 'start')
         .tick(now, nav) -> Setpoint | None  one 10 Hz step: watchdogs, then the active phases
         .safe_mode(now, reason), .abort(now, reason), .rearm(now)
+        .hold(now, reason, for_operator), .resume(now) -> Refusal | None, .stop(now, reason)   faults
         .state, .active_states, .history, .plan, .convex_set, .situations, .error, .terminal, .describe()
         .ended_by_operator                  it failed because the operator aborted or re-armed
     MissionEvent(t, level, message)         what listeners (persistence, the bus) are told
@@ -16,7 +17,7 @@ phase's enter(), so a refused switch changes nothing (ArduPilot's transactional 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from missions import config
@@ -39,6 +40,16 @@ class MissionEvent:
     t: float
     level: Literal["info", "warning", "error"]
     message: str
+
+
+@dataclass(frozen=True)
+class Held:
+    """A Hold under way: since when, why, for the operator only to end, and the pose held."""
+
+    since: float
+    reason: str
+    for_operator: bool
+    setpoint: Setpoint | None
 
 
 @dataclass
@@ -78,6 +89,7 @@ class Mission:
         self.listeners: list[Callable[[Mission, MissionEvent], None]] = []
         self._refused: str | None = None
         self._nav_lost_since: float | None = None
+        self.held: Held | None = None
         self._reference = ContinuousReference()
         self._model = _Model(self)
         self.machine = build(self._model, legs)
@@ -93,6 +105,11 @@ class Mission:
     @property
     def state(self) -> str:
         return self._active_names[0]
+
+    @property
+    def phase(self) -> str:
+        """The phase's name beneath any Hold: 'Transit1' while on Hold in it."""
+        return next(name for name in self._active_names if name != "Hold")
 
     @property
     def terminal(self) -> bool:
@@ -138,6 +155,11 @@ class Mission:
         () when no transit classifies any."""
         return () if self._phase is None else self._phase.situations
 
+    @property
+    def moving(self) -> bool:
+        """A phase that moves the vessel is running (Hold interrupts only these)."""
+        return self.running and self._phase is not None and self._phase.moves
+
     def describe(self) -> dict:
         return describe(self.machine, self._model, self.legs)
 
@@ -180,6 +202,38 @@ class Mission:
         self._fire("rearm")
         self._emit("info", self.error)
 
+    def hold(self, now: float, reason: str, for_operator: bool = False) -> None:
+        """Hold station where the vessel is, the phase running interrupted (missions.responses); a
+        Hold already under way goes on as it began."""
+        if self.held is not None or not self.moving:
+            return
+        self.ctx.now = now
+        interrupted = self.phase
+        self.held = Held(now, reason, for_operator, Setpoint.hold(self.ctx.eta) if self.ctx.nav_fresh else None)
+        self._fire("hold")
+        until = "an operator resumes it" if for_operator else "it is rectified"
+        self._emit("warning", f"Hold in {interrupted}: {reason.rstrip('.')}; {interrupted} resumes once {until}.")
+
+    def resume(self, now: float) -> Refusal | None:
+        """End the Hold: the interrupted phase is replanned from the pose now and goes on."""
+        if self.held is None:
+            return Refusal(f"Mission {self.id} is {self.state}, not on Hold; there is nothing to resume.")
+        self.ctx.now = now
+        held_s, self.held = now - self.held.since, None
+        self._fire("resume")
+        phase = self.active["phase"]
+        phase.resume(self.ctx, held_s)
+        self._emit("info", f"{phase.name} resumes after {held_s:.0f} s on Hold, replanned from where the vessel held.")
+        return None
+
+    def stop(self, now: float, reason: str) -> None:
+        """The minimum-risk stop (missions.responses): the mission fails now and the vessel idles."""
+        self.ctx.now = now
+        self._fail(
+            f"{self.phase}: {reason.rstrip('.')}; minimum-risk stop: the mission ends, DP holds the vessel "
+            "where it is and the operator takes over."
+        )
+
     # ---- the 10 Hz step
 
     def tick(self, now: float, nav) -> Setpoint | None:
@@ -198,15 +252,24 @@ class Mission:
             self._nav_lost_since = None
             self.active["phase"].pause(paused)
             self._fire("nav_restored")
-            self._emit("info", f"Navigation is back after {paused:.1f} s; {self.state} resumes.")
+            then = f"{self.phase} resumes" if self.held is None else "the Hold goes on until it is rectified"
+            self._emit("info", f"Navigation is back after {paused:.1f} s; {then}.")
         setpoint, anchored = None, False
-        for region in ("planning", "phase"):
+        held = self.held
+        if held is not None and now - held.since > config.HOLD_FAIL_S:
+            self._fail(f"Hold: {held.reason.rstrip('.')}, for more than {config.HOLD_FAIL_S:g} s.")
+            return None, False
+        if held is not None and held.setpoint is None:  # held without navigation: hold where it is now
+            self.held = held = replace(held, setpoint=Setpoint.hold(ctx.eta))
+        for region in ("planning",) if held is not None else ("planning", "phase"):
             phase = self.active.get(region)
             if phase is not None and not self.terminal:
                 step = phase.update(ctx)
                 if region == "phase":
                     setpoint, anchored = step.setpoint, step.anchored
                 self._handle(step)
+        if held is not None and not self.terminal:
+            return held.setpoint, False
         return (None if self.terminal else setpoint), anchored
 
     def _without_nav(self, now: float) -> Setpoint | None:
@@ -216,10 +279,10 @@ class Mission:
             self._fire("nav_lost")
             self._emit(
                 "warning",
-                f"Navigation lost for more than {config.NAV_LOST_AFTER_S:g} s; holding position in {self.state}.",
+                f"Navigation lost for more than {config.NAV_LOST_AFTER_S:g} s; holding position in {self.phase}.",
             )
         elif now - self._nav_lost_since > config.NAV_LOST_FAIL_S:
-            self._fail(f"{self.state}: navigation lost for more than {config.NAV_LOST_FAIL_S:g} s.")
+            self._fail(f"{self.phase}: navigation lost for more than {config.NAV_LOST_FAIL_S:g} s.")
             return None
         return None if self.ctx.nav is None else Setpoint.hold(self.ctx.eta)
 

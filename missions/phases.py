@@ -87,6 +87,7 @@ class Phase:
     name: str = ""
     region = "phase"
     needs_nav = True
+    moves = True  # it moves the vessel: a Hold may interrupt it
     timeout_s: float | None = None
 
     def __init__(self):
@@ -152,6 +153,10 @@ class Phase:
         """Resume after navigation was lost for paused_s: the phase's clock did not run meanwhile."""
         self.entered_t += paused_s
 
+    def resume(self, ctx: Context, held_s: float) -> None:
+        """Go on after a Hold of held_s, from the pose now: as after a pause, unless the phase replans."""
+        self.pause(held_s)
+
     def _check(self, ctx: Context) -> Refusal | None:
         return None
 
@@ -173,6 +178,7 @@ class Ready(Phase):
 
     name = "Ready"
     needs_nav = False
+    moves = False
 
     def __init__(self):
         super().__init__()
@@ -191,6 +197,7 @@ class Finished(Phase):
 
     name = "Finished"
     needs_nav = False
+    moves = False
 
 
 class DockingPhase(Phase):
@@ -342,6 +349,7 @@ class PlanTransit(Phase):
 
     region = "planning"
     needs_nav = False
+    moves = False
 
     def __init__(self, leg: Leg, start: tuple[float, float, float] | None):
         super().__init__()
@@ -409,6 +417,8 @@ class Transit(Phase):
         self._situations: tuple[TargetSituation, ...] = ()
         self.lag_s = 0.0  # of ColavPlanner's lag, how much the offset already carries
         self.failures = 0
+        self.replan: Job[PlanResult] | None = None  # the plan from where a Hold left the vessel, asked for
+        self.hold: Setpoint | None = None  # where the vessel waits for it
 
     @property
     def trajectory(self) -> Trajectory | None:
@@ -432,16 +442,32 @@ class Transit(Phase):
         plan, joined = ctx.plans[self.leg.state], ctx.joins.get(self.leg.state)
         if joined is None:  # from rest at the plan's start: eased in, as the thrusters can follow
             plan = ramped_in(plan, config.TRANSIT_RAMP_S)
-        self._plan = plan
-        self._offset = (float(plan.t[0]) if joined is None else joined) - ctx.now
-        self.timeout_s = plan.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
+        self._follow(ctx, plan, (float(plan.t[0]) if joined is None else joined) - ctx.now)
         self._guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
-        self.colav = self.job = self.asked = self.manoeuvre = None
+        self.colav = self.job = self.asked = self.manoeuvre = self.replan = self.hold = None
         self._situations, self.lag_s, self.failures = (), 0.0, 0
+
+    def _follow(self, ctx: Context, plan: Trajectory, offset_s: float) -> None:
+        """Track `plan` from now, its time `offset_s` ahead of bus time, within its duration and a margin."""
+        self._plan, self._offset = plan, offset_s
+        self.entered_t, self.timeout_s = ctx.now, plan.duration_s + config.TRANSIT_TIMEOUT_MARGIN_S
 
     def pause(self, paused_s: float) -> None:
         self._delay(paused_s)
         self.lag_s += paused_s  # the collision avoidance counts the pause as time lost too
+
+    def resume(self, ctx: Context, held_s: float) -> None:
+        """After a Hold the vessel is at rest off its plan: a new plan from the pose now to the leg's
+        goal, the vessel holding there until it is in (Paper H's future work: "restart the interrupted
+        procedure")."""
+        request = TransitRequest(
+            start=ctx.eta, goal=np.array(self.leg.goal), wind_ne=ctx.wind_ne, deadline_s=config.TRANSIT_DEADLINE_S
+        )
+        plan, wall_s = ctx.planners.transit, config.TRANSIT_DEADLINE_S + config.TRANSIT_BUILD_ALLOWANCE_S
+        self.replan = ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s)
+        self.hold, self.entered_t = Setpoint.hold(ctx.eta), self.entered_t + held_s
+        self.colav = self.job = self.asked = self.manoeuvre = None
+        self._situations = ()
 
     def _delay(self, delay_s: float) -> None:
         """The plan and the phase's clock resume delay_s later."""
@@ -449,6 +475,8 @@ class Transit(Phase):
         self._offset -= delay_s
 
     def _update(self, ctx: Context) -> Step:
+        if self.replan is not None:
+            return self._replanned(ctx)
         engaged = bool(ctx.traffic) or self.manoeuvre is not None or self.job is not None
         step = self._avoid(ctx) if engaged else Step()
         if step.trigger == "fail":
@@ -460,6 +488,22 @@ class Transit(Phase):
             return Step(self.manoeuvre.sample(ctx.now), event=step.event)
         plan, t = self._nominal(), ctx.now + self._offset
         return Step(plan.sample(t), trigger="arrived" if at_rest and t >= plan.t[-1] else None, event=step.event)
+
+    def _replanned(self, ctx: Context) -> Step:
+        """Hold until the plan from where the Hold left the vessel is in, then track it from its start."""
+        assert self.replan is not None and self.hold is not None  # asked for, and the hold set, on resume
+        result = self.replan.result(ctx.now, ctx.lockstep)
+        if result is None:
+            return Step(self.hold)
+        self.replan = None
+        if not result:
+            return Step(
+                trigger="fail", reason=f"{self.name}: no plan from where it held ({_quoted(result, 'no plan')})."
+            )
+        assert result.trajectory is not None  # a usable plan has one
+        plan = ramped_in(result.trajectory, config.TRANSIT_RAMP_S)
+        self._follow(ctx, plan, float(plan.t[0]) - ctx.now)
+        return Step(self.hold)
 
     def _nominal(self) -> Trajectory:
         assert self._plan is not None  # taken at entry, and a phase updates only once entered
@@ -546,6 +590,11 @@ class Reorient(Phase):
         duration = max(abs(turn) / config.REORIENT_YAW_RATE, 1.0)
         self.turn = PoseSequence([(north, east, psi_now), (north, east, psi_now + turn)], [duration])
         self._guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
+
+    def resume(self, ctx: Context, held_s: float) -> None:
+        """The turn again, from the heading the Hold left the vessel at."""
+        self.entered_t = ctx.now
+        self._enter(ctx)
 
     def _update(self, ctx: Context) -> Step:
         assert self.turn is not None  # made at entry

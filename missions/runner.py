@@ -1,9 +1,9 @@
 """The mission runner: missions on the bus clock, the vessel mode, safe mode and manual control.
 
-    MissionRunner(bus, harbour, planners, vessels)
+    MissionRunner(bus, harbour, planners, vessels, link_action="continue")
         .create_crossing(vessel, undock, transit, dock) / .create_to_berth(vessel, berth_id)
         .create_waypoints(vessel, waypoints) -> Mission         (ValueError: a sentence on what is wrong)
-        .start(id), .abort(id) -> Refusal | None
+        .start(id), .abort(id), .resume(id) -> Refusal | None
         .safe_mode(vessel, reason), .manual(vessel, surge, sway, yaw, hold_s), .rearm(vessel) -> Refusal | None
         .mission(id), .missions(), .current(vessel), .mode(vessel)
         .on_transition: [callback(mission)], .on_event: [callback(mission, MissionEvent)]   persistence hooks
@@ -24,7 +24,10 @@ whose points are the docking planner's obstacle points and go out on `ferry/{ves
 The vessel's monitors (missions.monitors) are fed from the same subscriptions, the actuator commands
 the DP node sends and the GNSS receiver's fixes, and judged at each tick at the clock's instant;
 each raise and rectify goes to `on_monitor` (the backend makes them alarms). A start is refused
-while one is raised at severity alarm (the wind above the limit among them).
+while one is raised at severity alarm (the wind above the limit among them). A running mission answers
+the raised ones as missions.responses says, at each tick: a minimum-risk stop, or a Hold that resumes
+once none holds it; the operator link's, when its action is `hold`, holds on its loss and resumes on
+an operator's `resume` only.
 
 Traffic is what the vessel's AIS says (`ferry/{vessel}/sensors/ais`, or `.receive_ais` for a receiver
 on the API), decoded (navigation.ais) and tracked (navigation.tracking, one tracker per vessel, run on
@@ -89,6 +92,7 @@ from missions.monitors.navigation import nav_lost_after_s
 from missions.perception import Perception
 from missions.phases import Context, Refusal
 from missions.planning import Planners, PlanWorker
+from missions.responses import LinkAction, Response, due, response
 from navigation.ais import Decoded, decode
 from navigation.tracking import Estimate, Tracker
 from planners.colav import TargetTrack
@@ -133,8 +137,16 @@ def _heard(v: _Vessel, t: float) -> bool:
 
 
 class MissionRunner:
-    def __init__(self, bus: Bus, harbour: HarbourMap, planners: Planners, vessels: list[str]):
+    def __init__(
+        self,
+        bus: Bus,
+        harbour: HarbourMap,
+        planners: Planners,
+        vessels: list[str],
+        link_action: LinkAction = "continue",
+    ):
         self.bus, self.harbour, self.planners = bus, harbour, planners
+        self.link_action: LinkAction = link_action
         self.worker = PlanWorker()
         self.on_transition: list[Callable[[Mission], None]] = []
         self.on_event: list[Callable[[Mission, MissionEvent], None]] = []
@@ -267,6 +279,18 @@ class MissionRunner:
             if refusal is None and not self._vessels[mission.vessel].safe:
                 self._publish_mode(mission.vessel, "idle", "Mission aborted by the operator.")
             return refusal
+
+    def resume(self, mission_id: str) -> Refusal | None:
+        """The operator ends a Hold (one held for the operator link only ends so); refused while a
+        condition that holds it is still raised."""
+        with self._lock:
+            mission = self._missions[mission_id]
+            if mission.held is not None and (holding := self._raised(mission.vessel, Response.HOLD)):
+                return Refusal(
+                    f"Mission {mission.id} is held by the {holding[0].key} condition: "
+                    f"{holding[0].text.rstrip('.')}; resume once it is rectified."
+                )
+            return mission.resume(self._now)
 
     def safe_mode(self, vessel: str, reason: str) -> None:
         """CONTRACT.md: from any state, at once: autonomy stops, the vessel takes manual commands."""
@@ -504,8 +528,13 @@ class MissionRunner:
     def operator_link(self, vessel: str, t_wall: float, operators: int) -> None:
         """The backend's count of the vessel's operator consoles at wall time t_wall (missions.monitors.link);
         a change is said at the bus time now, as every other monitor's."""
-        changed = self._vessel(vessel).monitors.check_link(t_wall, operators)
-        self._said(vessel, [replace(c, t=self._now) for c in changed])
+        with self._lock:
+            changed = [replace(c, t=self._now) for c in self._vessel(vessel).monitors.check_link(t_wall, operators)]
+            mission = self._vessels[vessel].mission
+            for condition in changed:
+                if condition.raised and response(condition.key, self.link_action) is Response.HOLD and mission:
+                    mission.hold(self._now, condition.text, for_operator=True)
+        self._said(vessel, changed)
 
     def _check_monitors(self, vessel: str, now: float) -> None:
         """Judge the vessel's monitors at the clock's instant `now`, whose observations are in."""
@@ -514,6 +543,29 @@ class MissionRunner:
         running = mission is not None and mission.running
         needs_lidar = running and mission is not None and mission.needs_lidar
         self._said(vessel, v.monitors.check(now, v.nav, self._time_scale, running, needs_lidar))
+        if running:
+            self._respond(vessel, now)
+
+    def _raised(self, vessel: str, answer: Response, due_only: bool = False) -> list[Condition]:
+        """The vessel's raised conditions that a running mission answers so, or only those to answer now
+        (missions.responses.due); the link's aside: its Hold begins on its loss, not while it lasts."""
+        return [
+            c
+            for c in self._vessels[vessel].monitors.active()
+            if c.key != "link" and response(c.key, self.link_action) is answer and (not due_only or due(c, self._now))
+        ]
+
+    def _respond(self, vessel: str, now: float) -> None:
+        """missions.responses at the clock's instant: stop on a pod that does not answer, else hold
+        while a condition holds, and resume once none does (a Hold for the operator waits for them)."""
+        mission = self._vessels[vessel].mission
+        assert mission is not None  # running
+        if stops := self._raised(vessel, Response.STOP, due_only=True):
+            mission.stop(now, stops[0].text)
+        elif holds := self._raised(vessel, Response.HOLD, due_only=True):
+            mission.hold(now, holds[0].text)
+        elif mission.held is not None and not mission.held.for_operator and not self._raised(vessel, Response.HOLD):
+            mission.resume(now)
 
     def _said(self, vessel: str, changed: list[Condition]) -> None:
         for condition in changed:

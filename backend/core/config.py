@@ -13,6 +13,7 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from bus.keys import DEFAULT_VESSEL
 from bus.messages import TimeScale
+from missions.responses import LinkAction
 
 CONTROL_LEASE_S = 10.0
 """Choice (issue 22): command authority lapses this long (wall s) after its holder last renewed it: a
@@ -43,6 +44,10 @@ class Settings(BaseSettings):
     log_level: Literal["debug", "info", "warning", "error"] = "info"
     control_lease_s: float = Field(default=CONTROL_LEASE_S, gt=0)
     """Wall seconds command authority lasts unrenewed (CONTROL_LEASE_S; shorter in tests)."""
+    link_action: LinkAction = "continue"
+    """What a running mission does when every operator console has been gone for LINK_LOST_S
+    (docs/fault-responses.md): `continue` with the alarm, or `hold` until an operator resumes it.
+    Continue by default, as scripts drive missions with no console open."""
 
     @field_validator("time_scale", mode="before")
     @classmethod

@@ -165,6 +165,9 @@ async function main(): Promise<void> {
       return plan;
     },
     dropPreview: () => plans.showPreview([]),
+    resume: async () => {
+      if (missionId) await commands.resume(missionId);
+    },
     abort: async () => {
       if (missionId) await commands.abort(missionId);
     },
@@ -215,7 +218,7 @@ async function main(): Promise<void> {
       const id = (missionId = state.mission.id);
       commands.mission(id).then((m) => id === missionId && showMission(m), () => undefined);
     }
-    planPanel.setMissionActive(state.mode === "auto");
+    planPanel.setMissionActive(state.mode === "auto", state.mission?.state === "Hold");
   };
 
   const recent = await unwrap(api.GET("/api/v1/events", { params: { query: { vessel, limit: 30 } } }));

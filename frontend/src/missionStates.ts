@@ -23,7 +23,7 @@ export interface StateDiagram {
 
 const PHASES = ["Ready", "Undock", "Transit", "Reorient", "Dock", "Finished"];
 const PLANNING = ["PlanTransit"];
-const OUTSIDE = ["SafeMode", "Failed", "NavLost"];
+const OUTSIDE = ["Hold", "SafeMode", "Failed", "NavLost"];
 /** The states a mission ends in (missions/mission.py TERMINAL). */
 const TERMINAL = ["Finished", "Failed", "SafeMode"];
 
@@ -34,7 +34,7 @@ export function hasEnded(mission: Pick<Mission, "state">): boolean {
 /**
  * How many of a waypoint mission's legs are sailed: one leg per waypoint (a Transit, or a Reorient
  * for a turn on the spot), each done once left and not the state now (a leg left for NavLost
- * and resumed is the same leg).
+ * or a Hold and resumed is the same leg).
  */
 export function legsSailed(mission: Pick<Mission, "state" | "history">): number {
   const legs = mission.history.filter((h) => h.left_t !== null && h.state !== mission.state &&

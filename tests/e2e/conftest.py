@@ -62,6 +62,13 @@ class Backend:
         else:
             self.api.post("/sim/reset", json={"vessel": VESSEL, "pose": pose}).raise_for_status()
 
+    def start_waypoints(self, waypoints: list[dict]) -> dict:
+        """A waypoint mission created and started; the mission as created."""
+        body = {"vessel": VESSEL, "kind": "waypoints", "waypoints": waypoints}
+        mission = self.api.post("/missions", json=body).raise_for_status().json()
+        self.api.post(f"/missions/{mission['id']}/start").raise_for_status()
+        return mission
+
     def map_id(self) -> str:
         """The harbour map the backend runs."""
         return self.api.get("/health").raise_for_status().json()["map"]

@@ -45,7 +45,11 @@ def test_a_second_console_takes_control_and_the_first_is_refused(page: Page, bac
         # The first learns at its next renewal who took it, and when.
         holder = first.locator("#control .control-holder")
         expect(holder).to_have_text(re.compile(rf"^{b} \(operator\) has control since \d\d:\d\d:\d\d$"), timeout=5000)
-        backend.api.post(f"/vessels/{VESSEL}/safe-mode", json={"reason": "authority test"}).raise_for_status()
+        # Safe mode, which any console or script may set; the DP node's confirmation can miss its second
+        # on a loaded machine (503, as in one CI-like run beside another suite), and it is set all the same.
+        answer = backend.api.post(f"/vessels/{VESSEL}/safe-mode", json={"reason": "authority test"})
+        assert answer.status_code in (200, 503), answer.text
+        wait_for(lambda: backend.state()["mode"] == "safe", timeout_s=5, what="safe mode")
         rearm = first.locator("#manual-panel button[data-action=rearm]")
         rearm.click()
         rearm.click()

@@ -21,12 +21,7 @@ AHEAD_M = 120.0
 
 def test_a_traffic_vessel_is_labelled_with_its_situation(console: Page, backend: Backend):
     backend.reset(START)
-    mission = (
-        backend.api.post("/missions", json={"vessel": "milliampere", "kind": "waypoints", "waypoints": [WAYPOINT]})
-        .raise_for_status()
-        .json()
-    )
-    backend.api.post(f"/missions/{mission['id']}/start").raise_for_status()
+    mission = backend.start_waypoints([WAYPOINT])
     state = wait_for(
         lambda: (
             backend.api.get(f"/missions/{mission['id']}").json()["state"] in ("Transit", "Failed")

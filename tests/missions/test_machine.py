@@ -171,6 +171,11 @@ def test_every_declared_transition_is_taken(kinematic):
     normal.navigating = False  # the fix is lost for 3 s, then back
     normal.run_until(lambda: False, 3.0)
     normal.navigating = True
+    normal.run_until(lambda: False, 3.0)
+    normal.mission.hold(normal.now, "A fault the monitors raised.")  # the runner's answer (missions.responses)
+    assert normal.mission.active_states[:2] == ["Hold", "Transit1"]
+    normal.run_until(lambda: False, 5.0)
+    assert normal.mission.resume(normal.now) is None
     assert normal.run_until(lambda: normal.mission.terminal, 900.0) and normal.mission.state == "Finished"
     normal.mission.safe_mode(normal.now, "after the crossing")
     normal.mission.safe_mode(normal.now, "again")
@@ -198,4 +203,4 @@ def test_every_declared_transition_is_taken(kinematic):
             for trigger, source, dest in fired
         )
     ]
-    assert missing == [] and len(declared) == 22
+    assert missing == [] and len(declared) == 24

@@ -4,6 +4,7 @@ recorded, and the vessel's true state beside the navigation estimate."""
 
 from __future__ import annotations
 
+import math
 import threading
 from collections import defaultdict
 
@@ -58,6 +59,8 @@ class Harness:
         self.navs: list[Nav] = []
         self.truth: list[Nav] = []
         """The true state at every output instant, as the simulator knows it and no sensor gives it."""
+        self.traffic: list[tuple[float, list[tuple[float, float]]]] = []
+        """The other vessels' true positions (north, east) at every output instant."""
         self.commands: list[ActuatorCmd] = []
         self.references: list[Reference] = []
         self.events: list[Event] = []
@@ -97,6 +100,7 @@ class Harness:
         for _ in range(round(duration_s / self.sim.config.step_s)):
             if self.sim.output_due:
                 self.truth.append(self.sim.truth(V))
+                self.traffic.append((self.sim.t, [(x.north, x.east) for x in self.sim.traffic.values()]))
             self.sim.step()
 
     def messages(self, level: str | None = None, source: str = "missions") -> list[str]:
@@ -108,12 +112,12 @@ class Harness:
         test = matches if callable(matches) else matches.__eq__
         return bool(wait_for(lambda: any(test(m) for m in self.messages(level)), what=f"a {level} event"))
 
-    def min_clearance_m(self, since_t: float = 0.0) -> float:
-        """Hull to land over the true state at every output instant from since_t on."""
+    def min_clearance_m(self, since_t: float = 0.0, until_t: float = math.inf) -> float:
+        """Hull to land over the true state at every output instant from since_t to until_t."""
         return min(
             self.harbour.land.distance(Polygon(footprint_ned(n.north, n.east, n.psi)))
             for n in self.truth
-            if n.t >= since_t
+            if since_t <= n.t <= until_t
         )
 
     def close(self) -> None:

@@ -133,6 +133,17 @@ def abort_mission(mission_id: str, services: ServicesDep, _role: MissionCommande
     return _command(services.runner, mission_id, services.runner.abort)
 
 
+@router.post(
+    "/{mission_id}/resume",
+    response_model=MissionPublic,
+    responses={**NOT_FOUND, 409: {"description": "Not on Hold, or a condition still holds it; the detail says which"}},
+)
+def resume_mission(mission_id: str, services: ServicesDep, _role: MissionCommander) -> MissionPublic:
+    """End a Hold (docs/fault-responses.md): the interrupted phase is replanned from where the vessel
+    held and goes on. A Hold for a lost operator link ends only so."""
+    return _command(services.runner, mission_id, services.runner.resume)
+
+
 def _command(runner: MissionRunner, mission_id: str, command: Callable[[str], Refusal | None]) -> MissionPublic:
     mission = _mission(runner, mission_id)
     refusal = command(mission_id)

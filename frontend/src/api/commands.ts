@@ -1,5 +1,5 @@
 /**
- * What the operator can ask of one vessel, as calls of the typed client: start and abort missions,
+ * What the operator can ask of one vessel, as calls of the typed client: start, resume and abort missions,
  * preview a transit plan, enter safe mode, steer by hand, re-arm, read and acknowledge alarms, and
  * read and take command authority.
  * Each refusal surfaces as an ApiError carrying the backend's sentence.
@@ -22,6 +22,11 @@ export class VesselCommands {
     const created = await unwrap(this.api.POST("/api/v1/missions", { body: { vessel: this.vessel, ...mission } }));
     await unwrap(this.api.POST("/api/v1/missions/{mission_id}/start", { params: { path: { mission_id: created.id } } }));
     return created.id;
+  }
+
+  /** End a Hold: the backend refuses, with its sentence, while a fault still holds it. */
+  async resume(missionId: string): Promise<void> {
+    await unwrap(this.api.POST("/api/v1/missions/{mission_id}/resume", { params: { path: { mission_id: missionId } } }));
   }
 
   async abort(missionId: string): Promise<void> {

@@ -226,6 +226,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/missions/{mission_id}/resume": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Resume Mission
+         * @description End a Hold (docs/fault-responses.md): the interrupted phase is replanned from where the vessel
+         *     held and goes on. A Hold for a lost operator link ends only so.
+         */
+        post: operations["resume_mission_api_v1_missions__mission_id__resume_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/missions/{mission_id}/start": {
         parameters: {
             query?: never;
@@ -3088,6 +3109,76 @@ export interface operations {
             };
             /** @description Unknown mission */
             404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    resume_mission_api_v1_missions__mission_id__resume_post: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description the console or script sending the command (docs/command-authority.md); none: a script */
+                "X-Ferry-Client"?: string | null;
+            };
+            path: {
+                mission_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionPublic"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description A command, and the token is an observer's: only an operator token commands */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Unknown mission */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Not on Hold, or a condition still holds it; the detail says which */
+            409: {
                 headers: {
                     [name: string]: unknown;
                 };

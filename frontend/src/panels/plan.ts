@@ -1,6 +1,7 @@
 /**
  * Plan and operate: the route's waypoints with each leg's bearing and length, a transit preview
- * (energy, duration), the destination berth for a crossing, and the buttons that start and abort.
+ * (energy, duration), the destination berth for a crossing, and the buttons that start, resume a
+ * Hold (docs/fault-responses.md) and abort.
  * The panel only gathers what the operator chose; the console's actions talk to the backend.
  */
 
@@ -16,6 +17,7 @@ export interface PlanActions {
   /** The preview no longer answers what is drawn (the route or berth changed, a mission started). */
   dropPreview(): void;
   startCrossing(berth: Berth): Promise<void>;
+  resume(): Promise<void>;
   abort(): Promise<void>;
 }
 
@@ -23,8 +25,9 @@ export class PlanPanel {
   private readonly list: HTMLOListElement;
   private readonly berthSelect: HTMLSelectElement;
   private readonly previewText: HTMLElement;
-  private readonly buttons: Record<"waypoints" | "preview" | "clear" | "crossing" | "abort", HTMLButtonElement>;
+  private readonly buttons: Record<"waypoints" | "preview" | "clear" | "crossing" | "resume" | "abort", HTMLButtonElement>;
   private missionActive = false;
+  private held = false;
 
   constructor(
     root: HTMLElement,
@@ -40,7 +43,7 @@ export class PlanPanel {
     const button = (name: string) => root.querySelector<HTMLButtonElement>(`button[data-action=${name}]`)!;
     this.buttons = {
       waypoints: button("start-waypoints"), preview: button("preview"), clear: button("clear"),
-      crossing: button("start-crossing"), abort: button("abort"),
+      crossing: button("start-crossing"), resume: button("resume"), abort: button("abort"),
     };
     // Options built as elements: a berth's name is the map's text, never markup.
     this.berthSelect.replaceChildren(...berths.map((b) => new Option(b.name, b.id)));
@@ -75,6 +78,7 @@ export class PlanPanel {
       if (!route.waypoints.length) dropPreview();
     };
     route.onChange(dropPreview);
+    this.buttons.resume.onclick = () => run(() => actions.resume());
     this.buttons.abort.onclick = () => run(() => actions.abort());
     this.list.addEventListener("click", (event) => {
       const index = (event.target as HTMLElement).closest<HTMLElement>("[data-delete]")?.dataset.delete;
@@ -84,9 +88,11 @@ export class PlanPanel {
     this.render();
   }
 
-  /** Buttons that make sense now: no second mission while one runs, no abort without one. */
-  setMissionActive(active: boolean): void {
+  /** Buttons that make sense now: no second mission while one runs, no abort without one, no
+   * resume but from a Hold. */
+  setMissionActive(active: boolean, held = false): void {
     this.missionActive = active;
+    this.held = held;
     this.render();
   }
 
@@ -120,6 +126,7 @@ export class PlanPanel {
     this.buttons.waypoints.disabled = this.missionActive || points.length === 0 || !start;
     this.buttons.clear.disabled = points.length === 0;
     this.buttons.crossing.disabled = this.missionActive;
+    this.buttons.resume.disabled = !this.held;
     this.buttons.abort.disabled = !this.missionActive;
   }
 

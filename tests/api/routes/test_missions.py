@@ -215,6 +215,37 @@ def test_abort_mission(api, operator, observer):
     )
 
 
+def test_a_wind_above_the_limit_holds_the_mission_which_resumes_when_it_drops(api, operator, observer):
+    """docs/fault-responses.md: a Hold refuses the operator's resume while its condition is raised,
+    and ends by itself once it is rectified; a resume with no Hold is a sentence."""
+    start = {"north": -155.0, "east": -430.0, "heading_deg": 0.0}
+    api.post("/api/v1/sim/reset", json={"vessel": V, "pose": start}, headers=operator).raise_for_status()
+    waypoints = [{"north": 0.0, "east": -430.0, "heading_deg": 0.0}]
+    mission_id = create(api, operator, kind="waypoints", waypoints=waypoints).json()["id"]
+    assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
+    url = f"/api/v1/missions/{mission_id}"
+
+    def state() -> str:
+        return api.get(url, headers=observer).json()["state"]
+
+    wait_for(lambda: state() == "Transit", timeout_s=30, what="the transit under way")
+    assert api.post(f"{url}/resume", headers=operator).json() == {
+        "detail": f"Mission {mission_id} is Transit, not on Hold; there is nothing to resume."
+    }
+    assert api.put("/api/v1/sim/wind", json={"speed": 12.0, "from_deg": 90.0}, headers=operator).status_code == 200
+    wait_for(lambda: state() == "Hold", timeout_s=10, what="the Hold")
+    assert api.get(url, headers=observer).json()["active_states"][:2] == ["Hold", "Transit"]
+    assert api.post(f"{url}/resume", headers=observer).status_code == 403
+    refused = api.post(f"{url}/resume", headers=operator)
+    assert refused.status_code == 409 and refused.json()["detail"].startswith(
+        f"Mission {mission_id} is held by the wind condition: The mean wind is 12.0 m/s"
+    )
+    assert state() == "Hold"
+    assert api.put("/api/v1/sim/wind", json={"speed": 2.0, "from_deg": 90.0}, headers=operator).status_code == 200
+    wait_for(lambda: state() == "Transit", timeout_s=30, what="the transit resumed")
+    assert api.post("/api/v1/missions/nosuchmission/resume", headers=operator).status_code == 404
+
+
 def test_safe_mode_manual_and_rearm(api, operator, observer):
     mission_id = create(api, operator, kind="crossing", poses=PAPER_H).json()["id"]
     api.post(f"/api/v1/missions/{mission_id}/start", headers=operator)
