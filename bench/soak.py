@@ -82,6 +82,7 @@ class Crossing:
     refused: str | None = None
     detected_s: float | None = None
     land_clearance_m: float = math.inf
+    contact: str = ""  # where the hull first touched land: phase, speed, distance from the berth
     target_clearance_m: float = math.inf
     wall_s: float = 0.0
 
@@ -196,6 +197,7 @@ def sail(harness: Harness, harbour: HarbourMap, crossing: Crossing, start, goal:
     if crossing.fault_t is not None:
         crossing.detected_s = next((c.t - crossing.fault_t for c in said if c.raised and c.t >= crossing.fault_t), None)
     crossing.land_clearance_m = harness.min_clearance_m(since_t=started_t)
+    crossing.contact = first_contact(harness, harbour, mission, started_t)
     crossing.target_clearance_m = target_clearance(harness, started_t)
     if crossing.traffic:
         submit(harness, RemoveTarget(id=target_id))
@@ -222,6 +224,37 @@ def add_target(harness: Harness, harbour: HarbourMap, rng: np.random.Generator, 
             length=TARGET_LENGTH_M,
             waypoints=(b, a, b, a),
         ),
+    )
+
+
+def first_contact(harness: Harness, harbour: HarbourMap, mission: Mission, since_t: float) -> str:
+    """The first instant the true hull touched land: the phase then, the speed, the distance from the
+    berth it was going to (the last leg's goal); empty if it never did."""
+    touched = next(
+        (
+            n
+            for n in harness.truth
+            if n.t >= since_t and harbour.land.intersects(Polygon(footprint_ned(n.north, n.east, n.psi)))
+        ),
+        None,
+    )
+    if touched is None:
+        return ""
+    phase = next(
+        (
+            e.state
+            for e in mission.history
+            if e.entered_t <= touched.t
+            and (e.left_t or math.inf) > touched.t
+            and e.state != "Hold"
+            and not e.state.startswith("Plan")
+        ),
+        "?",
+    )
+    berth = mission.legs[-1].goal
+    return (
+        f"touched in {phase} at {math.hypot(touched.u, touched.v):.2f} m/s, "
+        f"{math.hypot(touched.north - berth[0], touched.east - berth[1]):.1f} m from the berth"
     )
 
 
@@ -262,8 +295,8 @@ def line(n: int, c: Crossing) -> str:
     detected = "" if c.detected_s is None else f", seen {c.detected_s:.2f} s"
     return (
         f"{n:3d} {c.map:9s} {c.route:36s} wind {c.wind_m_s:4.1f} m/s {'traffic' if c.traffic else '       '} "
-        f"{fault}{detected}: {c.outcome}; clearance land {c.land_clearance_m:.2f} m, "
-        f"target {c.target_clearance_m:.1f} m; {c.wall_s:.0f} s wall"
+        f"{fault}{detected}: {c.outcome}; clearance land {c.land_clearance_m:.2f} m"
+        f"{f' ({c.contact})' if c.contact else ''}, target {c.target_clearance_m:.1f} m; {c.wall_s:.0f} s wall"
     )
 
 

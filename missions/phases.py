@@ -418,6 +418,7 @@ class Transit(Phase):
         self.lag_s = 0.0  # of ColavPlanner's lag, how much the offset already carries
         self.failures = 0
         self.replan: Job[PlanResult] | None = None  # the plan from where a Hold left the vessel, asked for
+        self.replan_t = 0.0  # when
         self.hold: Setpoint | None = None  # where the vessel waits for it
 
     @property
@@ -464,8 +465,9 @@ class Transit(Phase):
             start=ctx.eta, goal=np.array(self.leg.goal), wind_ne=ctx.wind_ne, deadline_s=config.TRANSIT_DEADLINE_S
         )
         plan, wall_s = ctx.planners.transit, config.TRANSIT_DEADLINE_S + config.TRANSIT_BUILD_ALLOWANCE_S
-        self.replan = ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s)
-        self.hold, self.entered_t = Setpoint.hold(ctx.eta), self.entered_t + held_s
+        self.replan, self.replan_t = ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s), ctx.now
+        self.hold = Setpoint.hold(ctx.eta)
+        self._delay(held_s)  # the plan, should no new one come, from where the Hold left it
         self.colav = self.job = self.asked = self.manoeuvre = None
         self._situations = ()
 
@@ -496,9 +498,12 @@ class Transit(Phase):
         if result is None:
             return Step(self.hold)
         self.replan = None
-        if not result:
+        if not result:  # e.g. held nearer land than the planner's clearance: the old plan goes on
+            self._delay(ctx.now - self.replan_t)
             return Step(
-                trigger="fail", reason=f"{self.name}: no plan from where it held ({_quoted(result, 'no plan')})."
+                self.hold,
+                event=f"{self.name}: no plan from where it held ({_quoted(result, 'no plan')}); "
+                "back on its plan where the Hold left it.",
             )
         assert result.trajectory is not None  # a usable plan has one
         plan = ramped_in(result.trajectory, config.TRANSIT_RAMP_S)

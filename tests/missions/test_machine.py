@@ -204,3 +204,34 @@ def test_every_declared_transition_is_taken(kinematic):
         )
     ]
     assert missing == [] and len(declared) == 24
+
+
+def test_a_transit_with_no_plan_from_where_it_held_goes_on_along_the_plan_it_had(kinematic, ravnkloa):
+    """A Hold's replan can fail (held nearer land than the planner's clearance, say): the transit then
+    takes up its plan where the Hold left it, and the crossing finishes."""
+    planned, refused = FakeTransit(ravnkloa), failing_transit(PlanStatus.INFEASIBLE, "No path clear of land.")
+
+    legs_planned = []
+
+    def transit(request):  # the crossing's two legs plan; the plan asked for from the Hold does not
+        if len(legs_planned) < 2:
+            legs_planned.append(request)
+            return planned(request)
+        return refused(request)
+
+    vessel = kinematic(transit=transit)
+    events = []
+    vessel.mission.listeners.append(lambda _mission, event: events.append(event.message))
+    assert vessel.start() is None
+    assert vessel.run_until(lambda: vessel.mission.state == "Transit1", 400.0)
+    vessel.run_until(lambda: False, 10.0)
+    vessel.mission.hold(vessel.now, "A fault the monitors raised.")
+    vessel.run_until(lambda: False, 5.0)
+    assert vessel.mission.resume(vessel.now) is None
+    assert vessel.run_until(lambda: vessel.mission.terminal, 900.0)
+    assert vessel.mission.state == "Finished", vessel.mission.error
+    assert len(refused.calls) == 1
+    assert any(
+        m.startswith("Transit1: no plan from where it held (infeasible: No path clear of land); back on")
+        for m in events
+    )
