@@ -39,7 +39,7 @@ class Response(enum.Enum):
 RESPONSES: dict[str, Response] = {
     "navigation": Response.HOLD,  # a poor navigation solution: stop making way on it
     "gnss": Response.HOLD,  # a degraded or jumping fix: the pose the plan is tracked on is in doubt
-    "tracking": Response.HOLD,  # off the reference: replan from where the vessel is
+    "tracking": Response.CONTINUE,  # a warning: it has raised falsely under load (30 m off a leg it sailed)
     "lidar": Response.HOLD,  # docking without its eyes: wait for the scans
     "wind": Response.HOLD,  # above the limit: no way made until it drops
     "azimuth": Response.STOP,  # a seized slewing gear: the allocation's force goes astray

@@ -38,3 +38,10 @@ def test_a_wind_above_the_limit_holds_the_transit_and_the_console_shows_it(conso
     finally:
         backend.api.put("/sim/wind", json={"speed": 0.0, "from_deg": 0.0})
         backend.reset()
+        # The next test's start is refused while the wind alarm is active (rectified 2 s after the drop).
+        wait_for(lambda: not wind_alarm(backend), timeout_s=10, what="the wind alarm rectified")
+
+
+def wind_alarm(backend: Backend) -> bool:
+    alarms = backend.api.get("/alarms", params={"active": True}).json()
+    return any(a["key"] == "monitor/wind" and a["state"].startswith("active") for a in alarms)

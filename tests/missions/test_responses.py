@@ -194,11 +194,13 @@ def test_with_the_link_action_continue_a_lost_link_only_alarms(ravnkloa, harness
 
 
 def test_the_table_answers_each_monitor_and_waits_for_navigation():
-    assert [response(k, "continue") for k in ("thrust/1", "azimuth/0", "gnss", "wind", "link", "unknown")] == [
+    keys = ("thrust/1", "azimuth/0", "gnss", "wind", "tracking", "link", "unknown")
+    assert [response(k, "continue") for k in keys] == [
         Response.STOP,
         Response.STOP,
         Response.HOLD,
         Response.HOLD,
+        Response.CONTINUE,
         Response.CONTINUE,
         Response.CONTINUE,
     ]
