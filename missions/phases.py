@@ -361,20 +361,13 @@ class PlanTransit(Phase):
 
     def _enter(self, ctx: Context) -> None:
         self.attempts = 0
-        self.request = TransitRequest(
-            start=ctx.eta if self.start is None else np.array(self.start),
-            goal=np.array(self.leg.goal),
-            wind_ne=ctx.wind_ne,
-            deadline_s=config.TRANSIT_DEADLINE_S,
-        )
+        self.request = _transit_request(ctx, ctx.eta if self.start is None else np.array(self.start), self.leg)
         self._submit(ctx)
 
     def _submit(self, ctx: Context) -> None:
         self.attempts += 1
-        plan, request = ctx.planners.transit, self.request
-        assert request is not None  # made at entry
-        wall_s = request.deadline_s + config.TRANSIT_BUILD_ALLOWANCE_S
-        self.job = ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s)
+        assert self.request is not None  # made at entry
+        self.job = _plan_transit(ctx, self.request)
 
     def _update(self, ctx: Context) -> Step:
         assert self.job is not None  # submitted at entry
@@ -461,11 +454,7 @@ class Transit(Phase):
         """After a Hold the vessel is at rest off its plan: a new plan from the pose now to the leg's
         goal, the vessel holding there until it is in (Paper H's future work: "restart the interrupted
         procedure")."""
-        request = TransitRequest(
-            start=ctx.eta, goal=np.array(self.leg.goal), wind_ne=ctx.wind_ne, deadline_s=config.TRANSIT_DEADLINE_S
-        )
-        plan, wall_s = ctx.planners.transit, config.TRANSIT_DEADLINE_S + config.TRANSIT_BUILD_ALLOWANCE_S
-        self.replan, self.replan_t = ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s), ctx.now
+        self.replan, self.replan_t = _plan_transit(ctx, _transit_request(ctx, ctx.eta, self.leg)), ctx.now
         self.hold = Setpoint.hold(ctx.eta)
         self._delay(held_s)  # the plan, should no new one come, from where the Hold left it
         self.colav = self.job = self.asked = self.manoeuvre = None
@@ -628,6 +617,20 @@ def phases_for(legs: tuple[Leg, ...]) -> dict[str, Phase]:
 
 def _next_is_transit(legs: tuple[Leg, ...]) -> bool:
     return len(legs) > 1 and legs[1].kind is LegKind.TRANSIT
+
+
+def _transit_request(ctx: Context, start: np.ndarray, leg: Leg) -> TransitRequest:
+    """A transit plan from `start` to the leg's goal in the wind now, within TRANSIT_DEADLINE_S."""
+    return TransitRequest(
+        start=start, goal=np.array(leg.goal), wind_ne=ctx.wind_ne, deadline_s=config.TRANSIT_DEADLINE_S
+    )
+
+
+def _plan_transit(ctx: Context, request: TransitRequest) -> Job[PlanResult]:
+    """The request on the worker, taken to have hung only past its deadline and the solvers' build
+    (TRANSIT_BUILD_ALLOWANCE_S)."""
+    plan, wall_s = ctx.planners.transit, request.deadline_s + config.TRANSIT_BUILD_ALLOWANCE_S
+    return ctx.worker.submit("transit", lambda: plan(request), ctx.now, wall_s)
 
 
 def _quoted(result: PlanResult, otherwise: str) -> str:
