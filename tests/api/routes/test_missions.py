@@ -1,10 +1,11 @@
 """Missions and safe mode through the REST API (CONTRACT.md), with the vessel side in-process
-(tests/api/conftest.py embedded()) at 10x real time and the test planners (tests/utils/planners.py)."""
+(tests/api/conftest.py embedded()) in lockstep (time scale 'max') and the test planners (tests/utils/planners.py)."""
 
 from __future__ import annotations
 
 import pytest
 
+from tests.api.conftest import embedded
 from tests.utils.planners import fake_planners
 from tests.utils.waiting import wait_for
 
@@ -18,6 +19,15 @@ PAPER_H = {
     ],
     "dock": {"north": 51.71, "east": -74.60, "heading_deg": 138.7},
 }
+
+
+@pytest.fixture
+def client(tmp_path):
+    """The backend and the vessel side in lockstep (time scale 'max'): the closed loop sails the same
+    however loaded the machine is. At 10x, a loaded two-core CI machine starved the DP node of
+    references and a leg timed out."""
+    with embedded(tmp_path, time_scale="max") as test_client:
+        yield test_client
 
 
 @pytest.fixture
