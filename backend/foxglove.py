@@ -254,8 +254,18 @@ def _hull(vessel: str, timestamp: dict) -> Out:
     return Out(f"foxglove/{vessel}/hull", "foxglove.SceneUpdate", {"deletions": [], "entities": [entity]})
 
 
+def plan_topic(vessel: str) -> str:
+    return f"foxglove/{vessel}/plan"
+
+
+def points_of(plan_update: dict) -> list[tuple[float, float]]:
+    """The (north, east) points of a plan's SceneUpdate as _plan writes it; none for a deletion."""
+    lines = [line for entity in plan_update["entities"] for line in entity["lines"]]
+    return [(p["y"], p["x"]) for line in lines for p in line["points"]]  # ENU to NED
+
+
 def _plan(vessel: str, plan: Trajectory | None, timestamp: dict) -> Out:
-    topic = f"foxglove/{vessel}/plan"
+    topic = plan_topic(vessel)
     if plan is None:
         return Out(topic, "foxglove.SceneUpdate", _deleted("plan", timestamp))
     line = _line(LINE_STRIP, _plan_points(plan), PLAN_Z_M, PLAN_COLOR)

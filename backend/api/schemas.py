@@ -519,6 +519,48 @@ class MissionsPublic(Schema):
     count: int
 
 
+class ReplayTrack(Schema):
+    """Where the vessel was, column by column (one entry per sample, backend/replay.py's rate)."""
+
+    t: list[float] = Field(description="recording time, s: bus time (docs/recordings.md)")
+    north: list[float] = Field(description="m, NED")
+    east: list[float] = Field(description="m, NED")
+    heading_deg: list[float] = Field(description="clockwise from north, in [0, 360)")
+    speed: list[float] = Field(description="m/s through the water")
+
+
+class ReplayPlan(Schema):
+    """The plan the mission tracked from t until the next one (its points within 5 cm); empty: none."""
+
+    t: float
+    north: list[float]
+    east: list[float]
+
+
+class ReplayEvent(Schema):
+    t: float
+    level: Literal["info", "warning", "error"]
+    source: str
+    message: str
+
+
+class MissionReplay(Schema):
+    """A past mission from its recording, for the console's replay: the track, plans and events on
+    the recording's time line from start_t to end_t (s); its states and the alarms of its vessel
+    active within it on bus time (the same line unless the simulator restarted during the mission)."""
+
+    mission_id: str
+    vessel: str
+    kind: Literal["crossing", "waypoints"]
+    start_t: float
+    end_t: float
+    track: ReplayTrack
+    plans: list[ReplayPlan]
+    history: list[HistoryEntryPublic] = Field(description="the mission's states, as GET /missions/{id} has them")
+    events: list[ReplayEvent]
+    alarms: list[AlarmPublic]
+
+
 class SafeModeRequest(Schema):
     reason: str = Field(min_length=1, max_length=300, examples=["Kayak ahead."])
 

@@ -4,13 +4,17 @@ start it, abort it, read it. Every refusal is one sentence; a refused command ch
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, HTTPException, status
 from fastapi.responses import FileResponse
 
 from backend.api.deps import ClientDep, CurrentObserver, CurrentOperator, Role, ServicesDep
-from backend.api.schemas import MissionCreate, MissionPublic, MissionsPublic, Pose
+from backend.api.schemas import MissionCreate, MissionPublic, MissionReplay, MissionsPublic, Pose
+from backend.archive import TERMINAL
+from backend.replay import ALARMS_LOOKED_AT, replay
+from backend.services import Services
 from backend.views import mission_public
 from missions.mission import Mission
 from missions.phases import Refusal
@@ -95,12 +99,34 @@ def get_mission(mission_id: str, services: ServicesDep, _role: CurrentObserver) 
 )
 def get_recording(mission_id: str, services: ServicesDep, _role: CurrentObserver) -> FileResponse:
     """The mission's bus traffic as MCAP (JSON messages with JSON schemas), for replay or Foxglove."""
+    path = _recording(services, mission_id)
+    return FileResponse(path, media_type="application/octet-stream", filename=f"mission-{mission_id}.mcap")
+
+
+@router.get(
+    "/{mission_id}/replay",
+    response_model=MissionReplay,
+    responses={**NOT_FOUND, 409: {"description": "The mission has not ended"}},
+)
+def get_replay(mission_id: str, services: ServicesDep, role: CurrentObserver) -> MissionReplay:
+    """A mission that has ended, from its recording: track, plans, states, events and alarms on one
+    time line, for the console to play back (docs/recordings.md). The live vessel is not touched."""
+    mission = get_mission(mission_id, services, role)
+    if mission.state not in TERMINAL:
+        raise HTTPException(
+            status.HTTP_409_CONFLICT, f"Mission '{mission_id}' is {mission.state}; it can be replayed once it ends."
+        )
+    path = _recording(services, mission_id)
+    return replay(path, mission, services.alarms.history(mission.vessel, ALARMS_LOOKED_AT))
+
+
+def _recording(services: Services, mission_id: str) -> Path:
     path = services.archive.recording_path(mission_id)
     if not path.is_file():
         raise HTTPException(
             status.HTTP_404_NOT_FOUND, f"Mission '{mission_id}' has no recording; a mission is recorded from its start."
         )
-    return FileResponse(path, media_type="application/octet-stream", filename=f"mission-{mission_id}.mcap")
+    return path
 
 
 async def _mission_commander(

@@ -226,6 +226,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/missions/{mission_id}/replay": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Replay
+         * @description A mission that has ended, from its recording: track, plans, states, events and alarms on one
+         *     time line, for the console to play back (docs/recordings.md). The live vessel is not touched.
+         */
+        get: operations["get_replay_api_v1_missions__mission_id__replay_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/missions/{mission_id}/resume": {
         parameters: {
             query?: never;
@@ -1715,6 +1736,39 @@ export interface components {
             /** State */
             state: string;
         };
+        /**
+         * MissionReplay
+         * @description A past mission from its recording, for the console's replay: the track, plans and events on
+         *     the recording's time line from start_t to end_t (s); its states and the alarms of its vessel
+         *     active within it on bus time (the same line unless the simulator restarted during the mission).
+         */
+        MissionReplay: {
+            /** Alarms */
+            alarms: components["schemas"]["AlarmPublic"][];
+            /** End T */
+            end_t: number;
+            /** Events */
+            events: components["schemas"]["ReplayEvent"][];
+            /**
+             * History
+             * @description the mission's states, as GET /missions/{id} has them
+             */
+            history: components["schemas"]["HistoryEntryPublic"][];
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "crossing" | "waypoints";
+            /** Mission Id */
+            mission_id: string;
+            /** Plans */
+            plans: components["schemas"]["ReplayPlan"][];
+            /** Start T */
+            start_t: number;
+            track: components["schemas"]["ReplayTrack"];
+            /** Vessel */
+            vessel: string;
+        };
         /** MissionsPublic */
         MissionsPublic: {
             /** Count */
@@ -1982,6 +2036,63 @@ export interface components {
              * @description m, NED
              */
             north: number;
+        };
+        /** ReplayEvent */
+        ReplayEvent: {
+            /**
+             * Level
+             * @enum {string}
+             */
+            level: "info" | "warning" | "error";
+            /** Message */
+            message: string;
+            /** Source */
+            source: string;
+            /** T */
+            t: number;
+        };
+        /**
+         * ReplayPlan
+         * @description The plan the mission tracked from t until the next one (its points within 5 cm); empty: none.
+         */
+        ReplayPlan: {
+            /** East */
+            east: number[];
+            /** North */
+            north: number[];
+            /** T */
+            t: number;
+        };
+        /**
+         * ReplayTrack
+         * @description Where the vessel was, column by column (one entry per sample, backend/replay.py's rate).
+         */
+        ReplayTrack: {
+            /**
+             * East
+             * @description m, NED
+             */
+            east: number[];
+            /**
+             * Heading Deg
+             * @description clockwise from north, in [0, 360)
+             */
+            heading_deg: number[];
+            /**
+             * North
+             * @description m, NED
+             */
+            north: number[];
+            /**
+             * Speed
+             * @description m/s through the water
+             */
+            speed: number[];
+            /**
+             * T
+             * @description recording time, s: bus time (docs/recordings.md)
+             */
+            t: number[];
         };
         /** SafeModeRequest */
         SafeModeRequest: {
@@ -3109,6 +3220,64 @@ export interface operations {
             };
             /** @description Unknown mission */
             404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The request does not fit its schema, or its values cannot be used; the detail says which */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    get_replay_api_v1_missions__mission_id__replay_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                mission_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MissionReplay"];
+                };
+            };
+            /** @description No 'Authorization: Bearer <token>' header, or a token this server does not know */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Unknown mission */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description The mission has not ended */
+            409: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
 
 from tests.api.conftest import embedded
@@ -104,8 +106,8 @@ def test_start_crossing(api, operator, observer):
     assert state["mission"] == {"id": mission_id, "state": "Undock"}
 
 
-def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
-    """A waypoint mission waits for its first leg's plan after the start, as Transit1 does in a crossing."""
+def sail_two_waypoints(api, operator, observer) -> dict:
+    """A waypoint mission from (-155, -430) north then east to (-120, -400), to its end: the mission."""
     api.post(
         "/api/v1/sim/reset",
         json={"vessel": V, "pose": {"north": -155.0, "east": -430.0, "heading_deg": 0.0}},
@@ -117,7 +119,7 @@ def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
     ]
     mission_id = create(api, operator, kind="waypoints", waypoints=waypoints).json()["id"]
     assert api.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
-    mission = wait_for(
+    return wait_for(
         lambda: (
             (m := api.get(f"/api/v1/missions/{mission_id}", headers=observer).json())["state"] in ("Finished", "Failed")
             and m
@@ -125,6 +127,11 @@ def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
         timeout_s=60,
         what="the mission's end",
     )
+
+
+def test_a_waypoint_mission_plans_sails_and_finishes(api, operator, observer):
+    """A waypoint mission waits for its first leg's plan after the start, as Transit1 does in a crossing."""
+    mission = sail_two_waypoints(api, operator, observer)
     assert mission["state"] == "Finished", mission["error"]
     assert [e["state"] for e in mission["history"]] == [
         "Ready",
@@ -340,3 +347,31 @@ def test_safe_mode_needs_an_operator(api, observer):
         "/api/v1/vessels/titanic/safe-mode", json={"reason": "test"}, headers={"Authorization": "Bearer operator-token"}
     )
     assert unknown.status_code == 404
+
+
+def test_a_finished_mission_replays_from_its_recording(api, operator, observer):
+    """GET /missions/{id}/replay: the track from the start pose to the goal until the mission
+    finished, the plans it tracked and its states."""
+    mission = sail_two_waypoints(api, operator, observer)
+    assert mission["state"] == "Finished", mission["error"]
+    replay = api.get(f"/api/v1/missions/{mission['id']}/replay", headers=observer).json()
+    track = replay["track"]
+    assert len(track["t"]) == len(track["north"]) == len(track["heading_deg"]) > 100
+    assert replay["start_t"] <= track["t"][0] and track["t"][-1] <= replay["end_t"]
+    assert all(b > a for a, b in itertools.pairwise(track["t"]))
+    assert abs(track["north"][0] + 155.0) < 1.0 and abs(track["east"][0] + 430.0) < 1.0
+    assert abs(track["north"][-1] + 120.0) < 1.0 and abs(track["east"][-1] + 400.0) < 1.0
+    assert replay["history"] == mission["history"]
+    assert abs(replay["end_t"] - mission["history"][-1]["entered_t"]) < 0.5
+    first_leg = replay["plans"][0]
+    assert abs(first_leg["north"][0] + 155.0) < 1.0 and abs(first_leg["north"][-1] + 120.0) < 1.0
+    assert any(p["east"] and abs(p["east"][-1] + 400.0) < 1.0 for p in replay["plans"])
+
+
+def test_replay_needs_an_ended_mission_with_a_recording(api, operator, observer):
+    mission_id = create(api, operator, kind="waypoints", waypoints=[PAPER_H["undock"]]).json()["id"]
+    response = api.get(f"/api/v1/missions/{mission_id}/replay", headers=observer)
+    assert response.status_code == 409
+    assert response.json() == {"detail": f"Mission '{mission_id}' is Ready; it can be replayed once it ends."}
+    response = api.get("/api/v1/missions/nope/replay", headers=observer)
+    assert response.status_code == 404 and "GET /api/v1/missions lists them" in response.json()["detail"]
