@@ -18,6 +18,7 @@ import { type HarbourGeoJson, berthsOf, drawHarbour } from "./map/harbour";
 import { FollowControl } from "./map/follow";
 import { LidarLayer, OBSTACLE_POINTS } from "./map/lidar";
 import { PlanLayer } from "./map/plan";
+import { ReplayLayer } from "./map/replay";
 import { TrafficLayer } from "./map/traffic";
 import { VesselLayer } from "./map/vessel";
 import { MapView } from "./map/view";
@@ -29,6 +30,7 @@ import { ControlPanel } from "./panels/control";
 import { EventList } from "./panels/events";
 import { MissionPanel } from "./panels/mission";
 import { PlanPanel } from "./panels/plan";
+import { ReplayPanel } from "./panels/replay";
 import { SafeModeControl } from "./panels/safeMode";
 import { SimulatorPanel } from "./panels/simulator";
 import { HealthIndicator } from "./panels/health";
@@ -130,6 +132,7 @@ async function main(): Promise<void> {
   const truth = new TrafficLayer(view, true); // the simulator's ground truth, faint, beneath
   const traffic = new TrafficLayer(view); // the ferry's AIS tracks, what it plans on
   const own = new VesselLayer(view);
+  const replayed = new ReplayLayer(view);
   const lidar = new LidarLayer(view);
   const obstaclePoints = new LidarLayer(view, OBSTACLE_POINTS);
   const route = new Route();
@@ -241,6 +244,9 @@ async function main(): Promise<void> {
   // The bar above the map grows and shrinks with the alarms: the map must learn its new size.
   new ResizeObserver(() => view.map.invalidateSize()).observe($("#map"));
 
+  // ---- replay of a past mission, on its own layer under the map
+  const replay = new ReplayPanel($<HTMLDetailsElement>("#replay-panel"), $("#replay-bar"), replayed, commands, run);
+
   // ---- simulator: its panel only where one answers; the vessel is real where none does
   const simPanel = new SimulatorPanel($("#sim-panel"), sim, view, berths, role === "operator", run);
   run(async () => {
@@ -281,7 +287,7 @@ async function main(): Promise<void> {
   window.setInterval(() => status.showLinkHealth(linkNow(), linkLimits), LINK_SHOW_PERIOD_MS);
 
   // The browser tests read the map and layers through this handle.
-  Object.assign(window, { ferryConsole: { map: view.map, frame: view.frame, lidar, obstaclePoints } });
+  Object.assign(window, { ferryConsole: { map: view.map, frame: view.frame, lidar, obstaclePoints, replay } });
 }
 
 void main();

@@ -74,8 +74,8 @@ def create_mission(
 
 @router.get("", response_model=MissionsPublic)
 def list_missions(services: ServicesDep, _role: CurrentObserver) -> MissionsPublic:
-    """This run's missions, then those kept from earlier runs of the backend."""
-    data = [mission_public(m, services.runner) for m in services.runner.missions()]
+    """Newest first: this run's missions, then those kept from earlier runs of the backend."""
+    data = [mission_public(m, services.runner) for m in reversed(services.runner.missions())]
     live = {m.id for m in data}
     data += [m for m in services.archive.archived() if m.id not in live]
     return MissionsPublic(data=data, count=len(data))

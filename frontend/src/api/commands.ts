@@ -10,6 +10,7 @@ import type { Alarm } from "../alarms";
 import type { Control } from "../control";
 import type { ManualCommand } from "../manual";
 import type { Mission, Trajectory } from "../messages";
+import type { MissionReplay } from "../replay";
 
 type Pose = Schemas["Pose"];
 
@@ -27,6 +28,16 @@ export class VesselCommands {
   /** End a Hold: the backend refuses, with its sentence, while a fault still holds it. */
   async resume(missionId: string): Promise<void> {
     await unwrap(this.api.POST("/api/v1/missions/{mission_id}/resume", { params: { path: { mission_id: missionId } } }));
+  }
+
+  /** The vessel's missions, newest first (the ended ones from earlier runs of the backend too). */
+  async missions(): Promise<Mission[]> {
+    const { data } = await unwrap(this.api.GET("/api/v1/missions"));
+    return data.filter((m) => m.vessel === this.vessel);
+  }
+
+  async replay(missionId: string): Promise<MissionReplay> {
+    return unwrap(this.api.GET("/api/v1/missions/{mission_id}/replay", { params: { path: { mission_id: missionId } } }));
   }
 
   async abort(missionId: string): Promise<void> {

@@ -19,6 +19,9 @@ from tests.utils.waiting import wait_for
 V = "milliampere"
 OP, OBS = {"Authorization": f"Bearer {OPERATOR}"}, {"Authorization": f"Bearer {OBSERVER}"}
 CROSSING = {"vessel": V, "kind": "crossing", "to_berth": "breakwater_quay"}
+LOCKSTEP = "max"
+"""The simulator waits for the DP node and the runner: under load at 10x, the mission's start was
+refused for alarms of a starved vessel side (as in test_missions.py)."""
 
 
 def started(client) -> str:
@@ -31,7 +34,7 @@ def started(client) -> str:
 
 
 def test_a_mission_is_recorded_from_start_to_end(tmp_path):
-    with embedded(tmp_path) as client:
+    with embedded(tmp_path, time_scale=LOCKSTEP) as client:
         mission_id = started(client)
         assert client.get(f"/api/v1/missions/{mission_id}/recording", headers=OBS).status_code == 200  # growing
         wait_for(lambda: client.get("/api/v1/events", headers=OBS).json(), what="some events")
@@ -56,11 +59,11 @@ def test_a_mission_is_recorded_from_start_to_end(tmp_path):
 
 
 def test_missions_and_transitions_survive_a_restart(tmp_path):
-    with embedded(tmp_path) as client:
+    with embedded(tmp_path, time_scale=LOCKSTEP) as client:
         done = started(client)
         client.post(f"/api/v1/missions/{done}/abort", headers=OP)
         under_way = started(client)
-    with embedded(tmp_path) as client:
+    with embedded(tmp_path, time_scale=LOCKSTEP) as client:
         missions = {m["id"]: m for m in client.get("/api/v1/missions", headers=OBS).json()["data"]}
         assert missions[done]["state"] == "Failed" and missions[done]["error"] == "Aborted by the operator."
         assert missions[under_way]["state"] == "Failed" and missions[under_way]["error"] == INTERRUPTED
@@ -72,7 +75,7 @@ def test_missions_and_transitions_survive_a_restart(tmp_path):
 
 
 def test_a_running_mission_is_kept_as_it_goes_and_ends_interrupted_with_it(tmp_path):
-    with embedded(tmp_path) as client:
+    with embedded(tmp_path, time_scale=LOCKSTEP) as client:
         db = client.app.state.services.db
         under_way = started(client)
 
@@ -82,7 +85,7 @@ def test_a_running_mission_is_kept_as_it_goes_and_ends_interrupted_with_it(tmp_p
 
         row = wait_for(kept, what="the running mission's metrics in the database")
         assert row["document"]["state"] not in ("Ready", "Finished", "Failed") and row["t"] > 0
-    with embedded(tmp_path) as client:
+    with embedded(tmp_path, time_scale=LOCKSTEP) as client:
         services = client.app.state.services
         last = services.db.rows(missions, id=under_way)[0]
         mission = client.get(f"/api/v1/missions/{under_way}", headers=OBS).json()

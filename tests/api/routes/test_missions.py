@@ -66,7 +66,7 @@ def test_create_waypoints_and_to_berth(api, operator, observer):
     to_berth = create(api, operator, kind="crossing", to_berth="breakwater_quay")
     assert waypoints.status_code == to_berth.status_code == 201
     listed = api.get("/api/v1/missions", headers=observer).json()
-    assert listed["count"] == 2 and {m["id"] for m in listed["data"]} == {waypoints.json()["id"], to_berth.json()["id"]}
+    assert listed["count"] == 2 and [m["id"] for m in listed["data"]] == [to_berth.json()["id"], waypoints.json()["id"]]
 
 
 def test_create_mission_refuses_land_and_unknown_names(api, operator):
