@@ -509,6 +509,8 @@ class MissionRunner:
         try:
             setpoint = mission.tick(now, v.nav)
         except Exception as error:  # a bug must not leave the vessel uncommanded: fail, and hold
+            if self._closed:  # its planners shut down under it: the backend's stop, which the archive tells
+                return
             log.exception("Mission %s failed in %s", mission.id, mission.state)
             mission.abort(now, f"{mission.state}: internal error ({type(error).__name__}: {error}).")
             setpoint = None

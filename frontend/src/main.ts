@@ -245,7 +245,9 @@ async function main(): Promise<void> {
   new ResizeObserver(() => view.map.invalidateSize()).observe($("#map"));
 
   // ---- replay of a past mission, on its own layer under the map
-  const replay = new ReplayPanel($<HTMLDetailsElement>("#replay-panel"), $("#replay-bar"), replayed, commands, run);
+  const replay = new ReplayPanel(
+    $<HTMLButtonElement>("#mission-panel .past-toggle"), $<HTMLOListElement>("#past-missions"), $("#replay-bar"), replayed, commands, run,
+  );
 
   // ---- simulator: its panel only where one answers; the vessel is real where none does
   const simPanel = new SimulatorPanel($("#sim-panel"), sim, view, berths, role === "operator", run);

@@ -4,6 +4,7 @@ Screenshots go to tests/e2e/artifacts/ for a person to look at."""
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import httpx
@@ -31,6 +32,8 @@ CHROMIUM_ARGS = [
     "--disable-gpu",
 ]
 VIEWPORT = {"width": 1440, "height": 900}
+START_WAIT_S = 15.0
+"""Choice: wall seconds a test's mission start may wait for the alarms of a reset to clear."""
 TIME_SCALE = "4"
 """Choice: the simulator runs four times real time, so a mission gets somewhere within a test."""
 
@@ -63,10 +66,16 @@ class Backend:
             self.api.post("/sim/reset", json={"vessel": VESSEL, "pose": pose}).raise_for_status()
 
     def start_waypoints(self, waypoints: list[dict]) -> dict:
-        """A waypoint mission created and started; the mission as created."""
+        """A waypoint mission created and started; the mission as created. A start refused while an
+        alarm of the reset before it is still raised (409, "start once it is rectified") is asked
+        again until it is not, for START_WAIT_S."""
         body = {"vessel": VESSEL, "kind": "waypoints", "waypoints": waypoints}
         mission = self.api.post("/missions", json=body).raise_for_status().json()
-        self.api.post(f"/missions/{mission['id']}/start").raise_for_status()
+        deadline = time.monotonic() + START_WAIT_S
+        while (response := self.api.post(f"/missions/{mission['id']}/start")).status_code == 409:
+            assert time.monotonic() < deadline, f"The start was refused: {response.json()['detail']}"
+            time.sleep(0.5)
+        response.raise_for_status()
         return mission
 
     def map_id(self) -> str:

@@ -106,7 +106,7 @@ def console(browser: Browser, finished) -> Page:
 
 def test_a_finished_crossing_replays_at_10x_where_the_recording_has_it(console: Page, finished):
     _url, mission, nav = finished
-    console.locator("#replay-panel summary").click()
+    console.get_by_role("button", name="Past missions").click()
     item = console.locator(".past-mission", has_text=mission["id"])
     expect(item).to_contain_text("Finished")
     item.get_by_role("button", name="Replay").click()

@@ -137,3 +137,13 @@ def test_a_blocked_undock_pose_joins_the_transit_trajectory(ravnkloa, harness_fa
         "warning", "Undock: the undock pose cannot be reached (invalid_goal); joining the transit trajectory."
     )
     assert harness.runner.metrics(mission.id).min_clearance_m > 0.0
+
+
+def test_a_mission_cut_short_by_the_runners_shutdown_is_not_failed_by_it(ravnkloa, harness_factory):
+    """The backend's stop closes the runner's planners under a tick that plans: the archive keeps
+    such a mission as interrupted, so the tick must not fail it with an internal error of the stop."""
+    harness = harness_factory(ravnkloa, RIVER_START, fake_planners(ravnkloa))
+    mission = started(harness)
+    harness.runner.close()
+    harness.run_for(5.0)
+    assert mission.state != "Failed", mission.error

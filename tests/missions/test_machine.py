@@ -140,8 +140,18 @@ def test_a_refused_switch_leaves_the_old_phase_running(ravnkloa, kinematic):
     events = []
     vessel.mission.listeners.append(lambda _mission, event: events.append(event.message))
     vessel.start()
+    # The undock's own plans come from a worker thread in wall time too, and 300 s of sim time pass
+    # here in a fraction of a second: tick slowly until it has arrived, then on past its timeout.
+    wait_for(
+        lambda: vessel.run_until(
+            lambda: vessel.mission.state == "Undock" and vessel.mission.active["phase"].arrived, 0.5
+        ),
+        timeout_s=30.0,
+        what="the undock pose",
+    )
     waited_s = config.PHASE_TIMEOUT_S["undock"] + 100.0
-    assert not vessel.run_until(lambda: vessel.mission.state != "Undock" and vessel.mission.state != "Ready", waited_s)
+    stayed = not vessel.run_until(lambda: vessel.mission.state != "Undock", waited_s)
+    assert stayed, f"{vessel.mission.state}: {vessel.mission.error}"
     undock = vessel.mission.active["phase"]
     assert vessel.mission.state == "Undock" and undock.trajectory is not None
     assert math.dist(vessel.eta[:2], RIVER_UNDOCK[:2]) < 0.01  # arrived, and waiting there

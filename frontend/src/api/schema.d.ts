@@ -154,7 +154,7 @@ export interface paths {
         };
         /**
          * List Missions
-         * @description This run's missions, then those kept from earlier runs of the backend.
+         * @description Newest first: this run's missions, then those kept from earlier runs of the backend.
          */
         get: operations["list_missions_api_v1_missions_get"];
         put?: never;

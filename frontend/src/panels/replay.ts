@@ -1,5 +1,5 @@
 /**
- * Replay of a past mission: the ended missions to pick from (the sidebar's "Past missions"), and a
+ * Replay of a past mission: the ended missions to pick from (the mission panel's "Past missions"), and a
  * player under the map that plays one back from its recording on its own layer at 1x to 20x, with a
  * timeline to scrub, the mission's states, alarms and events at the time shown. The live vessel,
  * its panels and its commands go on as they were.
@@ -30,27 +30,26 @@ export class ReplayPanel {
   private playing = false;
   private lastFrameMs: number | null = null;
   private drawn: NedPose | null = null;
-  private readonly list: HTMLOListElement;
   private readonly play: HTMLButtonElement;
   private readonly speed: HTMLSelectElement;
   private readonly scrub: HTMLInputElement;
   private readonly parts: Record<"title" | "clock" | "states" | "alarms" | "events", HTMLElement>;
 
   constructor(
-    panel: HTMLDetailsElement,
+    private readonly toggle: HTMLButtonElement,
+    private readonly list: HTMLOListElement,
     private readonly bar: HTMLElement,
     private readonly layer: ReplayLayer,
     private readonly source: ReplaySource,
     private readonly run: (action: () => Promise<void>) => void,
   ) {
-    this.list = panel.querySelector("ol.past-missions")!;
     this.play = bar.querySelector("button.replay-play")!;
     this.speed = bar.querySelector("select.replay-speed")!;
     this.scrub = bar.querySelector("input.replay-scrub")!;
     const part = (name: string) => bar.querySelector<HTMLElement>(`.replay-${name}`)!;
     this.parts = { title: part("title"), clock: part("clock"), states: part("states"), alarms: part("alarms"), events: part("events") };
     this.speed.replaceChildren(...REPLAY_SPEEDS.map((s) => new Option(`${s}×`, String(s), s === DEFAULT_SPEED, s === DEFAULT_SPEED)));
-    panel.addEventListener("toggle", () => panel.open && run(() => this.refresh()));
+    toggle.addEventListener("click", () => this.showList(list.hidden));
     this.play.addEventListener("click", () => (this.playing ? this.pause() : this.resume()));
     this.scrub.addEventListener("input", () => this.seek(Number(this.scrub.value)));
     bar.querySelector("button.replay-close")!.addEventListener("click", () => this.close());
@@ -59,6 +58,14 @@ export class ReplayPanel {
   /** The recording time shown, and the pose drawn there (null: no replay open). */
   get shown(): { t: number; pose: NedPose | null } | null {
     return this.timeline ? { t: this.time, pose: this.drawn } : null;
+  }
+
+  /** Open (listing the ended missions afresh) or close the list. */
+  showList(open: boolean): void {
+    this.list.hidden = !open;
+    this.toggle.setAttribute("aria-expanded", String(open));
+    this.toggle.textContent = `Past missions ${open ? "▾" : "▸"}`;
+    if (open) this.run(() => this.refresh());
   }
 
   /** List the ended missions again. */
