@@ -35,7 +35,7 @@ from backend import alarm_sources
 from backend.alarms import Alarms
 from backend.archive import MissionArchive
 from backend.db import Database, alarms, database_url, missions, transitions
-from bus.messages import AddFault, AddTarget, RemoveTarget, ResetVessel, SetWind, SimRequest
+from bus.messages import AddFault, AddTarget, RemoveFault, RemoveTarget, ResetVessel, SetWind, SimReply, SimRequest
 from bus.session import Bus
 from maps import load_map
 from maps.harbour import HarbourMap
@@ -70,6 +70,19 @@ TARGET_LENGTH_M = 8.0
 TARGET_WATER_M = 15.0
 
 
+@dataclass(frozen=True)
+class Contact:
+    """The first instant the true hull touched land: the phase then, the speed, how far from the berth
+    the crossing was going to (the last leg's goal)."""
+
+    phase: str
+    speed_m_s: float
+    berth_m: float
+
+    def __str__(self) -> str:
+        return f"touched in {self.phase} at {self.speed_m_s:.2f} m/s, {self.berth_m:.1f} m from the berth"
+
+
 @dataclass
 class Crossing:
     map: str
@@ -82,7 +95,7 @@ class Crossing:
     refused: str | None = None
     detected_s: float | None = None
     land_clearance_m: float = math.inf
-    contact: str = ""  # where the hull first touched land: phase, speed, distance from the berth
+    contact: Contact | None = None  # where the hull first touched land, if it did
     target_clearance_m: float = math.inf
     wall_s: float = 0.0
 
@@ -178,6 +191,7 @@ def sail(harness: Harness, harbour: HarbourMap, crossing: Crossing, start, goal:
     started_t = harness.sim.t
     if crossing.traffic:
         add_target(harness, harbour, rng, target_id)
+    fault_id = None
     if crossing.fault is not None:
         crossing.fault_t = started_t + float(rng.uniform(*FAULT_START_S))
         fault = AddFault(
@@ -187,12 +201,14 @@ def sail(harness: Harness, harbour: HarbourMap, crossing: Crossing, start, goal:
             start_t=crossing.fault_t,
             duration_s=float(rng.uniform(*FAULT_DURATION_S)),
         )
-        submit(harness, fault)
+        fault_id = submit(harness, fault).fault_id
     said = []
     harness.runner.on_monitor.append(lambda _vessel, condition: said.append(condition))
     harness.run_until(lambda: mission.terminal, limit_s=CROSSING_LIMIT_S)
     if not mission.terminal:
         harness.runner.abort(mission.id)
+    if fault_id is not None:  # one that outlasts its crossing must not act on the next (gone already: no matter)
+        harness.sim.submit(SimRequest(request=RemoveFault(id=fault_id)))
     harness.runner.on_monitor.pop()
     if crossing.fault_t is not None:
         crossing.detected_s = next((c.t - crossing.fault_t for c in said if c.raised and c.t >= crossing.fault_t), None)
@@ -227,9 +243,8 @@ def add_target(harness: Harness, harbour: HarbourMap, rng: np.random.Generator, 
     )
 
 
-def first_contact(harness: Harness, harbour: HarbourMap, mission: Mission, since_t: float) -> str:
-    """The first instant the true hull touched land: the phase then, the speed, the distance from the
-    berth it was going to (the last leg's goal); empty if it never did."""
+def first_contact(harness: Harness, harbour: HarbourMap, mission: Mission, since_t: float) -> Contact | None:
+    """Where the true hull first touched land since since_t; None if it never did."""
     touched = next(
         (
             n
@@ -239,7 +254,7 @@ def first_contact(harness: Harness, harbour: HarbourMap, mission: Mission, since
         None,
     )
     if touched is None:
-        return ""
+        return None
     phase = next(
         (
             e.state
@@ -252,10 +267,8 @@ def first_contact(harness: Harness, harbour: HarbourMap, mission: Mission, since
         "?",
     )
     berth = mission.legs[-1].goal
-    return (
-        f"touched in {phase} at {math.hypot(touched.u, touched.v):.2f} m/s, "
-        f"{math.hypot(touched.north - berth[0], touched.east - berth[1]):.1f} m from the berth"
-    )
+    speed, berth_m = math.hypot(touched.u, touched.v), math.hypot(touched.north - berth[0], touched.east - berth[1])
+    return Contact(phase, speed, berth_m)
 
 
 def target_clearance(harness: Harness, since_t: float) -> float:
@@ -269,10 +282,11 @@ def target_clearance(harness: Harness, since_t: float) -> float:
     return min(distances, default=math.inf)
 
 
-def submit(harness: Harness, request) -> None:
+def submit(harness: Harness, request) -> SimReply:
     reply = harness.sim.submit(SimRequest(request=request))
     if not reply.ok:
         raise RuntimeError(f"The simulator refused {request.op}: {reply.error}")
+    return reply
 
 
 def lost_records(backend: Backend, crossings: list[Crossing]) -> list[str]:
@@ -307,6 +321,9 @@ def report(crossings: list[Crossing], lost: list[str]) -> None:
     land = sum(c.land_clearance_m <= 0.0 for c in crossings)
     vessels = sum(c.target_clearance_m <= 0.0 for c in crossings)
     print(f"contacts: land {land}, vessels {vessels} (must be 0)")
+    phases = Counter(c.contact.phase for c in crossings if c.contact is not None)
+    if phases:
+        print("  land contacts by phase: " + ", ".join(f"{phase} {n}" for phase, n in phases.most_common()))
     latency: dict[str, list[float]] = defaultdict(list)
     unseen: Counter[str] = Counter()
     for c in crossings:

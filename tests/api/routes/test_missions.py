@@ -375,3 +375,50 @@ def test_replay_needs_an_ended_mission_with_a_recording(api, operator, observer)
     assert response.json() == {"detail": f"Mission '{mission_id}' is Ready; it can be replayed once it ends."}
     response = api.get("/api/v1/missions/nope/replay", headers=observer)
     assert response.status_code == 404 and "GET /api/v1/missions lists them" in response.json()["detail"]
+
+
+def test_with_link_action_hold_a_transit_holds_once_every_operator_console_has_gone(tmp_path, operator, observer):
+    """FERRY_LINK_ACTION=hold through the real consoles: the last operator's telemetry WebSocket
+    closes, the transit holds with the link alarm; an operator's console comes back, acknowledges
+    the alarm and resumes the mission, which finishes. The link's dwell is shortened to 0.2 s."""
+    with embedded(tmp_path, time_scale="max", link_action="hold") as client:
+        services = client.app.state.services
+        services.runner.planners = fake_planners(services.harbour)
+        services.runner.monitors(V).link.raise_s = 0.2
+        wait_for(lambda: services.runner.nav(V) is not None, what="navigation at the runner")
+        console = f"/api/v1/ws/telemetry?vessel={V}&token={operator['Authorization'].split()[1]}"
+        with client.websocket_connect(console) as ws:
+            ws.receive_text()
+            wait_for(lambda: services.runner.monitors(V).link.had_operator, what="the operator console counted")
+            waypoints = [{"north": -120.0, "east": -430.0, "heading_deg": 0.0}]
+            client.post(
+                "/api/v1/sim/reset",
+                json={"vessel": V, "pose": {"north": -155.0, "east": -430.0, "heading_deg": 0.0}},
+                headers=operator,
+            ).raise_for_status()
+            mission_id = create(client, operator, kind="waypoints", waypoints=waypoints).json()["id"]
+            assert client.post(f"/api/v1/missions/{mission_id}/start", headers=operator).status_code == 200
+            mission = lambda: client.get(f"/api/v1/missions/{mission_id}", headers=observer).json()  # noqa: E731
+            wait_for(lambda: mission()["state"] == "Transit", timeout_s=30, what="the transit")
+        held = wait_for(lambda: (m := mission())["state"] == "Hold" and m, timeout_s=30, what="the Hold")
+        assert held["active_states"] == ["Hold", "Transit"]
+        link = next(a for a in client.get("/api/v1/alarms", headers=observer).json() if a["key"] == "monitor/link")
+        assert link["text"] == "No operator console has been connected for 0.2 s."
+        with client.websocket_connect(console) as ws:
+            ws.receive_text()
+            wait_for(
+                lambda: (
+                    client.post(
+                        f"/api/v1/alarms/{link['id']}/acknowledge", json={"by": "anna"}, headers=operator
+                    ).json()["state"]
+                    == "cleared"
+                ),
+                timeout_s=30,
+                what="the link alarm rectified and acknowledged",
+            )
+            assert mission()["state"] == "Hold"  # the link's Hold waits for the operator
+            assert client.post(f"/api/v1/missions/{mission_id}/resume", headers=operator).status_code == 200
+            finished = wait_for(
+                lambda: (m := mission())["state"] in ("Finished", "Failed") and m, timeout_s=60, what="the end"
+            )
+        assert finished["state"] == "Finished", finished["error"]
