@@ -42,21 +42,23 @@ def replay(path: Path, mission: MissionPublic, alarms: list[Alarm]) -> MissionRe
     track = ReplayTrack(t=[], north=[], east=[], heading_deg=[], speed=[])
     plans: list[ReplayPlan] = []
     events: list[ReplayEvent] = []
-    topics = [keys.nav(vessel), keys.event(vessel), plan_topic(vessel)]
+    nav_key, event_key = keys.nav(vessel), keys.event(vessel)
     start_t = end_t = None
     with path.open("rb") as f:
-        for _schema, channel, message in make_reader(f).iter_messages(topics=topics, log_time_order=True):
+        for _schema, channel, message in make_reader(f).iter_messages(
+            topics=[nav_key, event_key, plan_topic(vessel)], log_time_order=True
+        ):
             t, data = message.log_time / 1e9, json.loads(message.data)
             start_t = t if start_t is None else start_t
             end_t = t
-            if channel.topic == keys.nav(vessel):
+            if channel.topic == nav_key:
                 if data["valid"] and (not track.t or t - track.t[-1] >= TRACK_PERIOD_S):
                     track.t.append(t)
                     track.north.append(data["north"])
                     track.east.append(data["east"])
                     track.heading_deg.append(heading_deg_from(data["psi"]))
                     track.speed.append(math.hypot(data["u"], data["v"]))
-            elif channel.topic == keys.event(vessel):
+            elif channel.topic == event_key:
                 events.append(ReplayEvent(t=t, level=data["level"], source=data["source"], message=data["message"]))
             else:
                 ne = points_of(data)

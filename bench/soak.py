@@ -213,7 +213,8 @@ def sail(harness: Harness, harbour: HarbourMap, crossing: Crossing, start, goal:
     if crossing.fault_t is not None:
         crossing.detected_s = next((c.t - crossing.fault_t for c in said if c.raised and c.t >= crossing.fault_t), None)
     crossing.land_clearance_m = harness.min_clearance_m(since_t=started_t)
-    crossing.contact = first_contact(harness, harbour, mission, started_t)
+    if crossing.land_clearance_m <= 0.0:  # only then is there a first contact to look for
+        crossing.contact = first_contact(harness, harbour, mission, started_t)
     crossing.target_clearance_m = target_clearance(harness, started_t)
     if crossing.traffic:
         submit(harness, RemoveTarget(id=target_id))

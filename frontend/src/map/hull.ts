@@ -13,7 +13,7 @@ const CHEVRON_PX = 28;
 /** Above the waypoint markers (zIndexOffset 1000): a vessel at a waypoint must still be seen. */
 const CHEVRON_Z_OFFSET = 2000;
 
-/** How one vessel is drawn: its footprint's colours, and the CSS class of its chevron. */
+/** How one vessel is drawn: its colours (footprint and chevron), and its chevron's CSS class. */
 export interface HullStyle {
   stroke: string;
   fill: string;
@@ -25,7 +25,6 @@ export const OWN_SHIP: HullStyle = { stroke: "#08263f", fill: "#ffb000", chevron
 export class Hull {
   private readonly footprint: L.Polygon;
   private readonly chevron: L.Marker;
-  private shown: NedPose | null = null;
 
   constructor(private readonly view: MapView, style: HullStyle) {
     this.footprint = L.polygon([], { color: style.stroke, weight: 2, fillColor: style.fill, fillOpacity: 0.95, interactive: false })
@@ -35,17 +34,13 @@ export class Hull {
       keyboard: false,
       zIndexOffset: CHEVRON_Z_OFFSET,
       icon: L.divIcon({
-        className: style.chevronClass,
+        className: `hull-chevron ${style.chevronClass}`,
         iconSize: [CHEVRON_PX, CHEVRON_PX],
-        html: '<svg viewBox="-14 -14 28 28" width="28" height="28"><path d="M0 -12 L8 10 L0 5 L-8 10 Z"/></svg>',
+        html: '<svg viewBox="-14 -14 28 28" width="28" height="28">'
+          + `<path d="M0 -12 L8 10 L0 5 L-8 10 Z" fill="${style.fill}" stroke="${style.stroke}"/></svg>`,
       }),
     });
     view.map.on("zoomend", () => this.fitChevron());
-  }
-
-  /** The pose drawn last (null: none, or hidden). */
-  get pose(): NedPose | null {
-    return this.shown;
   }
 
   /** The chevron steps aside once the true hull is drawn larger than it. */
@@ -55,7 +50,6 @@ export class Hull {
   }
 
   show(pose: NedPose): void {
-    this.shown = pose;
     this.footprint.setLatLngs(hullOutline(pose, VESSEL_LENGTH_M, VESSEL_BEAM_M).map((p) => this.view.toLatLng(p)));
     this.chevron.setLatLng(this.view.toLatLng(pose));
     if (!this.chevron.getElement()) {
@@ -66,7 +60,6 @@ export class Hull {
   }
 
   hide(): void {
-    this.shown = null;
     this.footprint.setLatLngs([]);
     this.chevron.remove();
   }

@@ -12,7 +12,7 @@ import type { MapView } from "./view";
 const REPLAY_COLOR = "#6a4c93";
 
 export class ReplayLayer {
-  readonly hull: Hull;
+  private readonly hull: Hull;
   private readonly track: L.Polyline;
   private readonly plan: L.Polyline;
 
