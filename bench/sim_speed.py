@@ -3,7 +3,7 @@
     python -m bench.sim_speed
 
 Measured twice: the plant alone (RK4 at 0.05 s), and the whole simulator node publishing nav,
-actuator state and clock at 10 Hz and wind at 1 Hz on a loopback bus.
+actuator state, wind and clock at 10 Hz on a loopback bus.
 """
 
 from __future__ import annotations

@@ -90,6 +90,10 @@ the recorder, went that long between ticks a dozen times a transit on the two-co
 machine: the vessel held at each, and at worst never left its start. At x1 and below, and in
 lockstep ('max', where the clock waits for the runner), the limit stays STALE_AFTER_S."""
 
+WIND_STALE_AFTER_S = 3.0
+"""Choice: a wind measurement older than this (three of the simulator's once-a-second messages) is
+lost, and DP goes on without its feed-forward (control.dp), on the integral alone."""
+
 NAV_JUMP_M = 5.0
 """Choice: a fix this far from the last one (50 m/s at 10 Hz, twenty times milliAmpere's top speed)
 is not motion but a new start, a simulator reset or a receiver's recovery: a hold begins afresh

@@ -14,6 +14,12 @@ gains R(psi) commutes with K_p and K_d, so K_d (nu - R^T R_d nu_d) is eq. (11)'s
 exactly. The integral is of the NED error, as in eq. (11), so a steady wind's share is not rotated
 away when the heading changes; each element of K_i int eta~ is held within the anti-windup limit.
 
+Wind feed-forward (a choice, as DP systems commonly have from their anemometer): with the
+measured wind w, tau_c gains -tau_wind(nu, psi, w) of vessel.wind, the same Blendermann load the
+simulator and Paper F's planner use, so the integral is left only the model's error to find. Without
+it a beam wind above some 6 m/s outgrows Paper E's anti-windup limit (150 N) and a vessel holding
+0.5 m off its quay is pushed onto it.
+
 Feed-forward uses the identified M and D(nu) of vessel.kinetics (thesis eqs. 2.4, 2.7-2.8) rather
 than Paper E's diagonalised planning copies (eqs. A.6, A.8): one model in the repository, and the
 coupling the paper lists as missing (Paper E §5) comes for free.
@@ -28,6 +34,7 @@ from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix, rotation
 from vessel.params import PARAMS, VesselParams
 from vessel.setpoint import Setpoint
+from vessel.wind import wind_load
 
 
 class DPController:
@@ -46,9 +53,11 @@ class DPController:
     def reset(self) -> None:
         self.integral = np.zeros(3)
 
-    def calc_tau_from_tracking_error(self, eta, nu, setpoint: Setpoint, dt: float = LOOP_PERIOD_S) -> np.ndarray:
-        """tau_c = tau_ff + tau_fb, eqs. (9)-(11), for measured pose eta and body velocity nu; advances
-        the integral by dt."""
+    def calc_tau_from_tracking_error(
+        self, eta, nu, setpoint: Setpoint, dt: float = LOOP_PERIOD_S, wind_ne=None
+    ) -> np.ndarray:
+        """tau_c = tau_ff + tau_fb, eqs. (9)-(11), for measured pose eta and body velocity nu, less the
+        wind's load where the wind [north, east] (m/s, towards) is measured; advances the integral by dt."""
         eta_error = np.asarray(eta, dtype=float) - setpoint.eta
         eta_error[2] = wrap_angle(eta_error[2])
         R_T = rotation(eta[2]).T
@@ -59,4 +68,6 @@ class DPController:
         kp, kd = self.schedule.at(float(np.hypot(setpoint.nu[0], setpoint.nu[1])))
         tau_fb = -(R_T @ (kp * eta_error + self.ki * self.integral) + kd * nu_error)
         tau_ff = self.M @ setpoint.nu_dot + damping(setpoint.nu, self.p) @ setpoint.nu
+        if wind_ne is not None:
+            tau_ff = tau_ff - wind_load(nu, eta[2], wind_ne, self.p)
         return tau_ff + tau_fb

@@ -2,9 +2,10 @@
 
     ControlNode(bus, vessel)   subscribes to nav, reference and the clock; publishes actuators/cmd
 
-On every clock tick due (one per LOOP_PERIOD_S) it takes the latest navigation and reference,
-computes tau (control.dp), allocates it (control.allocation) and publishes the command, then acks
-the tick so that at time scale 'max' the lockstep clock waits for it. Modes, each entry announced
+On every clock tick due (one per LOOP_PERIOD_S) it takes the latest navigation and reference (and
+the wind, `ferry/world/wind`, for the feed-forward while it is fresh), computes tau (control.dp),
+allocates it (control.allocation) and publishes the command, then acks the tick so that at time
+scale 'max' the lockstep clock waits for it. Modes, each entry announced
 on the vessel's event key:
 
     TRACK        fresh navigation and reference: track the reference
@@ -48,11 +49,19 @@ from bus.messages import (
     TimeScale,
     VesselMode,
     VesselModeName,
+    Wind,
 )
 from bus.session import Bus
 from bus.ticks import EPS_S, Participant, sim_seconds_at_least
 from control.allocation import Allocation, allocate
-from control.config import INPUT_WAIT_S, LOOP_PERIOD_S, NAV_JUMP_M, REFERENCE_LATENCY_S, STALE_AFTER_S
+from control.config import (
+    INPUT_WAIT_S,
+    LOOP_PERIOD_S,
+    NAV_JUMP_M,
+    REFERENCE_LATENCY_S,
+    STALE_AFTER_S,
+    WIND_STALE_AFTER_S,
+)
 from control.dp import DPController
 from control.wire import from_reference
 from vessel.setpoint import Setpoint
@@ -96,6 +105,7 @@ class ControlNode:
         self._manual: ManualCommand | None = None
         self._manual_since: float | None = None
         self._heard_t = -1.0  # the latest navigation message's time, valid or not
+        self._wind: Wind | None = None
         self._reference_stale_s = STALE_AFTER_S  # at the clock's time scale (reference_stale_after_s)
         self._lock = threading.Lock()
         self.lockstep = Participant(bus, f"{SOURCE}-{vessel}", LOOP_PERIOD_S, INPUT_WAIT_S, self._lock)
@@ -103,6 +113,7 @@ class ControlNode:
         bus.subscribe(keys.reference(vessel), Reference, self._on_reference)
         bus.subscribe(keys.mode(vessel), VesselMode, self._on_vessel_mode)
         bus.subscribe(keys.manual(vessel), ManualCommand, self._on_manual)
+        bus.subscribe(keys.WIND, Wind, lambda _key, wind: setattr(self, "_wind", wind))
         bus.subscribe(keys.CLOCK, Clock, self._on_clock)
         self.heartbeats = Heartbeats(bus, vessel, SOURCE, self._heartbeat)
 
@@ -221,8 +232,15 @@ class ControlNode:
             self._enter(mode, now, eta)
         setpoint = self._hold if mode is not Mode.TRACK or reference is None else from_reference(reference)
         assert setpoint is not None  # _enter made the hold when this mode began
-        tau = self.controller.calc_tau_from_tracking_error(eta, nu, setpoint, LOOP_PERIOD_S)
+        tau = self.controller.calc_tau_from_tracking_error(eta, nu, setpoint, LOOP_PERIOD_S, self._wind_at(now))
         return self._command(now, tau, SOURCE)
+
+    def _wind_at(self, now: float) -> tuple[float, float] | None:
+        """The measured wind [north, east] (m/s) if it is fresh: a silent anemometer leaves the integral alone."""
+        wind = self._wind
+        if wind is None or not -EPS_S <= now - wind.t <= WIND_STALE_AFTER_S:
+            return None
+        return wind.north, wind.east
 
     def _manual_step(self, now: float, manual: ManualCommand | None) -> ActuatorCmd:
         if self.mode is not Mode.MANUAL:

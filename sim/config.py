@@ -18,8 +18,10 @@ as standard (20 Hz is an option Hemisphere sells), and 10 Hz is the rate at whic
 measurements reached its DP controller in Paper E's trials (Paper E §4). The IMU reports at the same
 rate, each sample the mean over its period, as a faster IMU averaged down would."""
 
-WIND_PERIOD_S = 1.0
-"""Choice: the world's wind is published once a second."""
+OBSTACLES_PERIOD_S = 1.0
+"""Choice: the unmapped obstacles' ground truth is repeated once a second while there are any. The
+wind goes with the sensors, at the output rate: it is the vessel's anemometer too, which DP feeds
+forward (control.dp), and a wind a second old is a gust behind."""
 
 GUST_TIME_CONSTANT_S = 4.0
 """Choice: gusts are a first-order Gauss-Markov process on the wind speed with this time constant."""

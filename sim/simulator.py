@@ -75,7 +75,7 @@ from sim.config import (
     COMMAND_WAIT_S,
     LIDAR_MAX_WALL_RATE_HZ,
     MAX_TIME_SCALE,
-    WIND_PERIOD_S,
+    OBSTACLES_PERIOD_S,
     SensorSettings,
     SimConfig,
 )
@@ -188,7 +188,7 @@ class Simulator:
         self._plant = Plant()
         self._steps = 0
         self._output_every = max(1, round(config.output_period_s / config.step_s))
-        self._wind_every = max(1, round(WIND_PERIOD_S / config.step_s))
+        self._obstacles_every = max(1, round(OBSTACLES_PERIOD_S / config.step_s))
         self._scanned_t = -math.inf  # sim time of the last lidar scan
         self._requests: queue.SimpleQueue[tuple[SimRequest, Future]] = queue.SimpleQueue()
         self._thread: threading.Thread | None = None
@@ -523,7 +523,7 @@ class Simulator:
         return Obstacles(t=self.t, obstacles=tuple(self.unmapped.values()))
 
     def _publish_obstacles(self) -> None:
-        """Ground truth for mission metrics (never for planning): at a change, and with the wind while
+        """Ground truth for mission metrics (never for planning): at a change, and once a second while
         there are any, for listeners that join later; once more when the last has gone."""
         if self.bus is not None and (self.unmapped or self._obstacles_heard):
             self.bus.publish(keys.OBSTACLES, self.obstacles_message())
@@ -568,6 +568,7 @@ class Simulator:
                     ),
                 ),
             )
+        self.bus.publish(keys.WIND, self.wind_message())  # before the clock: DP feeds it forward on this tick
         # The clock before the scans: the DP node ticks on it, and ray casting a scan takes ~10 ms
         # of this thread's time; nothing that acts on a tick reads the lidar.
         self.bus.publish(keys.CLOCK, self.clock())
@@ -581,6 +582,5 @@ class Simulator:
             sentences = self.ais.heard(self.t, self.traffic)
             for vessel in self.vessels if sentences else ():
                 self.bus.publish(keys.ais(vessel), AisSentences(t=self.t, sentences=sentences))
-        if self._steps % self._wind_every == 0:
-            self.bus.publish(keys.WIND, self.wind_message())
+        if self._steps % self._obstacles_every == 0:
             self._publish_obstacles()

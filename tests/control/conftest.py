@@ -29,8 +29,13 @@ class Run:
 
 
 def run_closed_loop(
-    setpoint_at: Callable[[float], Setpoint], duration_s: float, wind_ne=(0.0, 0.0), eta0=(0.0, 0.0, 0.0)
+    setpoint_at: Callable[[float], Setpoint],
+    duration_s: float,
+    wind_ne=(0.0, 0.0),
+    eta0=(0.0, 0.0, 0.0),
+    wind_measured: bool = False,
 ) -> Run:
+    """`wind_measured`: the controller is given the wind for its feed-forward, as the node's anemometer."""
     plant, controller = Plant(), DPController()
     state = SimState(eta=np.asarray(eta0, dtype=float))
     allocation = None
@@ -39,7 +44,9 @@ def run_closed_loop(
     for k in range(round(duration_s / LOOP_PERIOD_S)):
         t = k * LOOP_PERIOD_S
         setpoint = setpoint_at(t)
-        tau = controller.calc_tau_from_tracking_error(state.eta, state.nu, setpoint)
+        tau = controller.calc_tau_from_tracking_error(
+            state.eta, state.nu, setpoint, wind_ne=wind_ne if wind_measured else None
+        )
         allocation = allocate(tau, allocation)
         rows.append((t, *state.eta, *setpoint.eta, *allocation.force, *allocation.azimuth))
         cmd = ThrusterCmd(force=tuple(allocation.force), azimuth=tuple(allocation.azimuth))

@@ -10,6 +10,8 @@ import pytest
 from control.config import CRUISE_GAINS, DP_GAINS, PAPER_E_GAINS, DPGains, GainSchedule
 from control.dp import DPController
 from control.reference import four_corner
+from missions.config import WIND_LIMIT_M_S
+from tests.control.conftest import run_closed_loop as closed_loop_run
 from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix
 from vessel.setpoint import Setpoint
@@ -29,6 +31,21 @@ def test_station_keeping_in_3_m_s_wind_from_45_deg_off_the_bow(closed_loop):
     )
     assert position_error.max() < 1.0
     assert np.degrees(heading_error.max()) < 3.0
+
+
+@pytest.mark.parametrize("from_deg", [45.0, 90.0, 135.0])
+def test_with_the_wind_measured_a_wind_near_the_limit_does_not_push_a_holding_vessel_off(from_deg):
+    """The wind's feed-forward takes what Paper E's anti-windup limit (150 N) leaves: 9 m/s off the
+    beam loads the hull with some 400 N, and a berth's pose is 0.5 m off its quay."""
+    hold = Setpoint.hold([0.0, 0.0, 0.0])
+    wind = wind_ne_from(0.9 * WIND_LIMIT_M_S, math.radians(from_deg))
+    settled = {}
+    for measured in (False, True):
+        run = closed_loop_run(lambda t: hold, 2 * SETTLE_S, wind_ne=wind, wind_measured=measured)
+        settled[measured] = np.hypot(run.eta[:, 0], run.eta[:, 1])[run.t >= SETTLE_S].max()
+    print(f"settled position error without the wind {settled[False]:.2f} m, with it {settled[True]:.2f} m")
+    assert settled[False] > 1.0  # the limit is real: the integral alone cannot hold this wind
+    assert settled[True] < 0.1
 
 
 @pytest.mark.parametrize("wind_speed", [0.0, 3.0])

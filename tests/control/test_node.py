@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from bus import keys
-from bus.messages import Clock, ClockAck, Event, Heartbeat, ManualCommand, Nav, Reference, VesselMode
-from control.config import REFERENCE_LATENCY_S, STALE_AFTER_S
+from bus.messages import Clock, ClockAck, Event, Heartbeat, ManualCommand, Nav, Reference, VesselMode, Wind
+from control.config import REFERENCE_LATENCY_S, STALE_AFTER_S, WIND_STALE_AFTER_S
 from control.node import NO_NAVIGATION_YET, ControlNode, Mode, reference_stale_after_s
 from control.reference import PoseSequence
 from navigation.node import NavigationNode
@@ -20,6 +20,7 @@ from sim.config import IDEAL_SENSORS, SimConfig
 from sim.plant import SimState
 from sim.simulator import Simulator
 from tests.utils.waiting import wait_for
+from vessel.wind import wind_load
 
 V = "milliampere"
 
@@ -137,6 +138,23 @@ def test_lost_navigation_holds_without_acting_on_a_stale_velocity(recording):
     assert bus.published[keys.event(V)][-1].level == "warning"
     # Held at the last pose as if at rest there: the stale 1 m/s would otherwise brake with -1000 N forever.
     np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1e-9)
+
+
+def test_a_fresh_wind_is_fed_forward_and_a_stale_one_is_not(recording):
+    """At rest on its hold, with no error yet, the node thrusts against the measured wind's load, and
+    against nothing once the anemometer has been silent for more than WIND_STALE_AFTER_S."""
+    bus, node = recording
+    bus.deliver(keys.mode(V), VesselMode(t=0.0, mode="idle", reason="At the quay."))
+    bus.deliver(keys.WIND, Wind(t=0.0, speed=8.0, from_angle=math.pi / 2, north=0.0, east=-8.0))
+    bus.deliver(keys.nav(V), nav_at(0.0))
+    bus.tick(0.0)
+    expected = -wind_load(np.zeros(3), 0.0, (0.0, -8.0))
+    assert abs(expected[1]) > 250.0  # a beam wind: the load is across the hull
+    np.testing.assert_allclose(node.allocation.achieved_tau, expected, atol=1.0)
+    t = WIND_STALE_AFTER_S + 0.1
+    bus.deliver(keys.nav(V), nav_at(t))
+    bus.tick(t)
+    np.testing.assert_allclose(node.allocation.achieved_tau, [0.0, 0.0, 0.0], atol=1.0)
 
 
 def test_no_command_before_the_first_navigation(recording):
