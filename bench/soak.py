@@ -1,9 +1,10 @@
 """Many crossings in a row, with wind, traffic and faults (issue 19's soak): at Ravnkloa and Brattøra,
-seeded, each crossing between two random berths of the map at time scale 'max' (simulator, observer,
-DP node and runner in one process, tests/utils/harness.py), in a random wind up to the vessel's
-limit, half of them with a target vessel crossing the harbour, and half with a random fault of
-sim.faults starting while the vessel is under way. The backend's own persistence (its database, the
-mission archive and the alarms fed by the monitors) keeps what happens, as `make run`'s does.
+seeded, each crossing between two random berths of the map at time scale 'max' (simulator with its
+lidar, observer, DP node and runner in one process, tests/utils/harness.py), in a random wind up to
+the vessel's limit (rising from calm while the vessel waits at its berth), half of them with a
+target vessel crossing the harbour, and half with a random fault of sim.faults starting while the
+vessel is under way. The backend's own persistence (its database, the mission archive and the alarms
+fed by the monitors) keeps what happens, as `make run`'s does.
 
 Prints one line per crossing, then the counts of finished, held-and-resumed (finished after a Hold),
 stopped (a minimum-risk stop) and failed with each reason; contacts with land or with the target
@@ -11,7 +12,7 @@ stopped (a minimum-risk stop) and failed with each reason; contacts with land or
 start, sim s); and the missions, transitions and alarms in the database against those run (must
 match: nothing lost).
 
-    python -m bench.soak [--crossings 50] [--seed 0] [--real-planners]
+    python -m bench.soak [--crossings 50] [--seed 0] [--only N [N ...]] [--real-planners]
 
 The stand-in planners (tests/utils/planners.py) by default, so that fifty crossings take minutes:
 the soak is of the crossing machine, its monitors and responses and the vessel side, not of the
@@ -42,6 +43,7 @@ from maps.harbour import HarbourMap
 from missions.config import WIND_LIMIT_M_S
 from missions.mission import Mission
 from missions.planning import default_planners
+from sim.lidar import LidarConfig
 from tests.utils.harness import Harness, V
 from tests.utils.network import loopback_endpoint, peer_config
 from tests.utils.planners import fake_planners
@@ -64,6 +66,11 @@ FAULTS = {
 FAULT_START_S = (20.0, 150.0)  # sim s after the start: under way, in whichever phase
 FAULT_DURATION_S = (5.0, 30.0)
 SETTLE_S = 30.0  # at the berth before each start, as a ferry waits for its passengers
+WIND_RAMP_S, WIND_RAMP_STEPS = 10.0, 10
+"""The crossing's wind rises from calm over this after the vessel is put at its berth: a reset puts
+it there at rest with its pods fore and aft, and a wind switched on at once (or turned from the last
+crossing's) would push it the half metre onto its quay before the pods had turned to meet it."""
+GUST_STD_M_S = 0.5
 CROSSING_LIMIT_S = 1200.0
 TARGET_SPEED_M_S = (1.0, 3.0)
 TARGET_LENGTH_M = 8.0
@@ -85,9 +92,11 @@ class Contact:
 
 @dataclass
 class Crossing:
+    number: int
     map: str
     route: str
     wind_m_s: float
+    wind_from: float  # rad
     fault: str | None
     fault_t: float | None
     traffic: bool
@@ -134,41 +143,50 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=(__doc__ or "").split("\n\n")[0])
     parser.add_argument("--crossings", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--only", type=int, nargs="+", metavar="N", help="sail only these crossings (numbered from 1)")
     parser.add_argument("--real-planners", action="store_true")
     args = parser.parse_args(argv)
-    rng = np.random.default_rng(args.seed)
     done: list[Crossing] = []
     lost: list[str] = []
+    first = 1
     for k, name in enumerate(MAPS):
         count = args.crossings // len(MAPS) + (k < args.crossings % len(MAPS))
-        crossings, missing = soak(load_map(name), count, rng, args.real_planners)
-        done += crossings
-        lost += missing
+        numbers = [n for n in range(first, first + count) if args.only is None or n in args.only]
+        first += count
+        if numbers:
+            crossings, missing = soak(load_map(name), numbers, args.seed, args.real_planners)
+            done += crossings
+            lost += missing
     report(done, lost)
 
 
-def soak(harbour: HarbourMap, count: int, rng: np.random.Generator, real: bool) -> tuple[list[Crossing], list[str]]:
+def soak(harbour: HarbourMap, numbers: list[int], seed: int, real: bool) -> tuple[list[Crossing], list[str]]:
+    """Crossing n draws from its own generator, (seed, n), so that any one of them sails again alike
+    on its own (--only n) as far as the lockstep makes it so."""
     berths = list(harbour.berths.values())
     planners = default_planners(harbour) if real else fake_planners(harbour, replanned=True)
     bus = Bus(peer_config(listen=loopback_endpoint()))
-    harness = Harness(bus, harbour, planners, berths[0].eta)
+    harness = Harness(bus, harbour, planners, berths[0].eta, lidar=LidarConfig())
     crossings: list[Crossing] = []
     with tempfile.TemporaryDirectory() as data_dir:
         backend = Backend(harness, Path(data_dir))
         try:
-            for k in range(count):
+            for n in numbers:
+                rng = np.random.default_rng((seed, n))
                 start, goal = rng.choice(len(berths), 2, replace=False)
                 crossing = Crossing(
+                    n,
                     harbour.id,
                     f"{berths[start].id} -> {berths[goal].id}",
                     float(rng.uniform(0.0, WIND_LIMIT_M_S)),
+                    float(rng.uniform(-math.pi, math.pi)),
                     str(rng.choice(list(FAULTS))) if rng.random() < FAULT_SHARE else None,
                     None,
                     bool(rng.random() < TRAFFIC_SHARE),
                 )
-                sail(harness, harbour, crossing, berths[start].eta, berths[goal].id, rng, f"{harbour.id}{k}")
+                sail(harness, harbour, crossing, berths[start].eta, berths[goal].id, rng, f"{harbour.id}{n}")
                 crossings.append(crossing)
-                print(line(len(crossings), crossing), flush=True)
+                print(line(crossing), flush=True)
             missing = lost_records(backend, crossings)
         finally:
             backend.close()
@@ -179,8 +197,13 @@ def soak(harbour: HarbourMap, count: int, rng: np.random.Generator, real: bool) 
 
 def sail(harness: Harness, harbour: HarbourMap, crossing: Crossing, start, goal: str, rng, target_id: str) -> None:
     wall = time.monotonic()
+    from_angle = crossing.wind_from
+    submit(harness, SetWind(speed=0.0, from_angle=from_angle))
     submit(harness, ResetVessel(vessel=V, north=start[0], east=start[1], psi=start[2]))
-    submit(harness, SetWind(speed=crossing.wind_m_s, from_angle=float(rng.uniform(-math.pi, math.pi)), gust_std=0.5))
+    for k in range(1, WIND_RAMP_STEPS + 1):
+        wind = SetWind(speed=crossing.wind_m_s * k / WIND_RAMP_STEPS, from_angle=from_angle, gust_std=GUST_STD_M_S)
+        submit(harness, wind)
+        harness.run_for(WIND_RAMP_S / WIND_RAMP_STEPS)
     harness.run_for(SETTLE_S)
     mission = harness.runner.create_to_berth(V, goal)
     crossing.mission = mission
@@ -304,12 +327,13 @@ def lost_records(backend: Backend, crossings: list[Crossing]) -> list[str]:
     return missing
 
 
-def line(n: int, c: Crossing) -> str:
+def line(c: Crossing) -> str:
     started_t = (c.mission.started_t if c.mission is not None else None) or 0.0
     fault = "no fault" if c.fault is None else f"{c.fault} at {(c.fault_t or 0.0) - started_t:.0f} s"
     detected = "" if c.detected_s is None else f", seen {c.detected_s:.2f} s"
     return (
-        f"{n:3d} {c.map:9s} {c.route:36s} wind {c.wind_m_s:4.1f} m/s {'traffic' if c.traffic else '       '} "
+        f"{c.number:3d} {c.map:9s} {c.route:36s} wind {c.wind_m_s:4.1f} m/s from {math.degrees(c.wind_from):4.0f}° "
+        f"{'traffic' if c.traffic else '       '} "
         f"{fault}{detected}: {c.outcome}; clearance land {c.land_clearance_m:.2f} m"
         f"{f' ({c.contact})' if c.contact else ''}, target {c.target_clearance_m:.1f} m; {c.wall_s:.0f} s wall"
     )
