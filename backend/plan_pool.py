@@ -1,6 +1,8 @@
 """The API's plans in worker processes, at a lower CPU priority, with a bounded queue.
 
     PlanPool(workers, max_waiting, preload).run(fn, *args) -> fn(*args)   awaited; else PlannersUnavailable
+    PlanPool.prebuild(build, steps)    start the workers now and run build(step) for each step, in turn
+    PlanPool.ready, .built             whether (and how many of) those steps are done
     PlanPool.close()
 
 A plan takes seconds of CPU: in the web server's process it would hold the GIL from the event loop (and,
@@ -13,6 +15,11 @@ plans waiting, or a worker that dies, is PlannersUnavailable (a 503 with a sente
 dead worker's pool is replaced. A server that dies however it dies (a crash, a `kill -9`) takes its
 workers and their fork server with it: neither notices on its own, and a plan running on for nobody
 takes the CPU the vessel side shares.
+
+`prebuild` builds a server's solvers ahead of its first plan (issue 20), one step a job, each submitted
+when the one before is done: a plan asked for meanwhile queues behind the step under way only, and the
+job itself forgives its deadline that wait (backend.plan_jobs). The steps run in whichever worker is
+free (with PLAN_WORKERS = 1, in the one); a worker that replaces a dead one builds on demand.
 """
 
 from __future__ import annotations
@@ -24,7 +31,7 @@ import os
 import select
 import signal
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from typing import TypeVar
@@ -48,11 +55,38 @@ class PlanPool:
         self.workers, self.max_waiting, self.preload = workers, max_waiting, preload
         self._executor: ProcessPoolExecutor | None = None
         self._asked = 0  # plans submitted and not yet answered; read and written on the event loop only
+        self._prebuild: asyncio.Task | None = None
+        self.steps: tuple[str, ...] = ()
+        """The prebuild's steps (none unless prebuild was called)."""
+        self.built = 0
+        """How many of the steps are done."""
 
     @property
     def asked(self) -> int:
         """Plans submitted and not yet answered (running or waiting)."""
         return self._asked
+
+    @property
+    def ready(self) -> bool:
+        """No prebuild under way: every step built (or none asked for; plans then build their own)."""
+        return self.built == len(self.steps)
+
+    def prebuild(self, build: Callable[[str], object], steps: Sequence[str]) -> None:
+        """Start the workers now and run build(step) for each step in turn, in the background of the
+        event loop (call from it); build must pickle (a module-level function, or a partial of one)."""
+        self.steps, self.built = tuple(steps), 0
+        self._prebuild = asyncio.get_running_loop().create_task(self._build(build))
+
+    async def _build(self, build: Callable[[str], object]) -> None:
+        for step in self.steps:
+            executor = self._current()
+            try:
+                await asyncio.wrap_future(executor.submit(build, step))
+            except BrokenProcessPool:
+                self._replace(executor)  # the steps before are lost with it: their plans build on demand
+            except Exception:  # a failed build is a plan's build later, not a server that never gets ready
+                log.exception("building %s ahead failed; its first plan builds it", step)
+            self.built += 1
 
     async def run(self, fn: Callable[..., T], *args) -> T:
         """fn(*args) in a worker; fn and its arguments must pickle (a module-level function)."""
@@ -93,6 +127,8 @@ class PlanPool:
 
     def close(self) -> None:
         """Stop the workers now, plans under way too: a server that stops answers no more of them."""
+        if self._prebuild is not None:
+            self._prebuild.cancel()
         executor, self._executor = self._executor, None
         if executor is not None:
             # ProcessPoolExecutor.terminate_workers is Python 3.14's; until then its process table.

@@ -26,6 +26,7 @@ from backend.core.config import HEALTH_PUBLISH_S, PLAN_MAX_WAITING, PLAN_WORKERS
 from backend.db import Database, database_url, now
 from backend.health import WATCHED, HealthWatch
 from backend.plan_pool import PlanPool
+from backend.prebuild import Prebuild
 from backend.telemetry import Telemetry
 from backend.view3d import View3D
 from backend.views import alarm_public, convex_set_public, mission_public, target_public, track_public, vessel_state
@@ -65,6 +66,8 @@ class Services:
     db: Database
     plans: PlanPool = field(default_factory=lambda: PlanPool(PLAN_WORKERS, PLAN_MAX_WAITING, (plan_jobs.__name__,)))
     """The API's plans (`POST /plans/...`), in worker processes started on the first one."""
+    prebuild: Prebuild | None = None
+    """The solvers built ahead (settings.prebuild_planners), for the runner and the API; None: off."""
     view3d: View3D | None = None
     health: HealthWatch = field(init=False)  # open() makes it, from the bus
     """Which vessel-side components are alive, and whether navigation is current, on wall time."""
@@ -110,6 +113,8 @@ class Services:
         alarm_sources.watch_monitors(services.alarms, services.runner)
         alarm_sources.watch_link(services.health, services.runner, services.broadcaster.operators, settings.vessels)
         services.telemetry.listeners.append(services._broadcast)
+        if settings.prebuild_planners:
+            services.prebuild = Prebuild(settings.map, services.plans)
         if settings.viser_port:
             services.view3d = View3D(harbour, settings.host, settings.viser_port)
             services.telemetry.listeners.append(services._draw)
@@ -161,7 +166,7 @@ class Services:
         alive = not self.runner.closed  # both live in this process, so heard just now while it serves
         worst = {
             "runner": ComponentPublic(alive=alive, age_s=0.0),
-            "planners": ComponentPublic(alive=alive, age_s=0.0, detail=f"{self.plans.asked} API plans asked"),
+            "planners": ComponentPublic(alive=alive, age_s=0.0, detail=self._planners_detail()),
         }
         for name in WATCHED:
             healths = [self.health.component(v, name) for v in self.settings.vessels]
@@ -173,6 +178,15 @@ class Services:
                 detail="; ".join(h.detail for h in healths if h.detail),
             )
         return worst
+
+    @property
+    def planners_ready(self) -> bool:
+        """The solvers built ahead are built (always, with the prebuild off: plans build their own)."""
+        return self.prebuild is None or self.prebuild.ready
+
+    def _planners_detail(self) -> str:
+        asked = f"{self.plans.asked} API plans asked"
+        return asked if self.prebuild is None else f"{asked}; {self.prebuild.detail}"
 
     def vessel_health(self, vessel: str) -> VesselHealth:
         age = self.health.nav_age_s(vessel)
@@ -341,6 +355,8 @@ class Services:
         # next start says it was interrupted, not an internal error of the shutdown itself.
         self.archive.close()
         self.runner.close()
+        if self.prebuild is not None:
+            self.prebuild.close()
         self.plans.close()
         if self.view3d is not None:
             self.view3d.close()

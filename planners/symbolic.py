@@ -1,7 +1,8 @@
 """CasADi's symbolic core, one thread at a time: the SYMBOLIC lock and built_once for shared solvers.
 
     SYMBOLIC                  held to build expressions, Functions or solvers, and for an Opti's solve
-    built_once(build)         functools.cache for a solver builder, building under SYMBOLIC
+    built_once(build)         functools.cache for a solver builder, building under SYMBOLIC (a built
+                              one is handed out without it)
 
 CasADi's expression nodes are reference-counted without atomics (the pip build leaves
 WITH_THREADSAFE_SYMBOLICS off), so two threads building at once corrupt the heap. That was issue 16's
@@ -30,6 +31,8 @@ def built_once(build: Callable[..., T]) -> Callable[..., T]:
 
     @functools.wraps(build)
     def shared(*key) -> T:
+        if key in built:  # built: no wait for SYMBOLIC, which another build may hold for seconds
+            return built[key]
         with SYMBOLIC:
             if key not in built:
                 built[key] = build(*key)

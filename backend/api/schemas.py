@@ -158,8 +158,9 @@ class Health(Schema):
     vessels: list[VesselHealth] = Field(default_factory=list, description="per vessel: navigation and components")
     planners_ready: bool = Field(
         default=True,
-        description="true while the planners take plans; the solvers are not built ahead yet, so a size class's "
-        "first plan builds them, and waits for that (stages.build_s) rather than timing out",
+        description="true once the solvers the planners need are built, at start-up in the background "
+        "(FERRY_PREBUILD_PLANNERS), so a first plan is as fast as a later one; true at once when that is off. "
+        "A plan asked for before is taken and waits for its build (stages.build_s), not timing out because of it",
     )
     link_limits: LinkLimits = Field(
         default_factory=lambda: LinkLimits(max_rtt_s=MANUAL_MAX_RTT_S, max_telemetry_age_s=MANUAL_MAX_TELEMETRY_AGE_S),
@@ -616,7 +617,8 @@ class TransitPlanCreate(Schema):
         60.0,
         gt=0.0,
         le=600.0,
-        description="wall-clock budget for planning (a first plan's solver build, stages.build_s, comes on top); "
+        description="wall-clock budget for planning (a solver's build, a first plan's own, stages.build_s, or one "
+        "the server does ahead that the plan waits for, comes on top); "
         "a plan not done by then has status 'timeout'",
     )
 

@@ -49,6 +49,11 @@ class Settings(BaseSettings):
     (docs/fault-responses.md): `continue` with the alarm, or `hold` until an operator resumes it.
     Continue by default, as scripts drive missions with no console open."""
 
+    prebuild_planners: bool = True
+    """Build the planners' solvers at start-up in the background (backend.prebuild), so that no first
+    plan waits for one; GET /health's planners_ready says when they are. Off in the test suite's apps
+    (tests/conftest.py), whose minutes of background CPU would slow every other test."""
+
     @field_validator("time_scale", mode="before")
     @classmethod
     def _parse_time_scale(cls, value):

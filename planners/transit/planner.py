@@ -3,9 +3,10 @@
     plan_transit(problem, *, deadline_s=inf, on_progress=None, pipeline=Pipeline.PAPER_F) -> PlanResult
 
 The deadline is for planning, not for building: a size class's solvers are built on their first plan
-(seconds of CPU each, planners.transit.ocp), and that time extends the deadline, so a plan asked for
-before its solvers exist waits for them instead of timing out because of them (issue 20). The result's
-solve_times say it: search_s, build_s and ocp_s (the solve alone).
+(seconds of CPU each, planners.transit.ocp) unless planners.prebuild built them ahead, and that time,
+or the time spent waiting for a build under way in this process, extends the deadline, so a plan asked
+for before its solvers exist waits for them instead of timing out because of them (issue 20). The
+result's solve_times say it: search_s, build_s and ocp_s (the solve alone).
 
 Pipelines, one code path with the stage-1 guess and the transcription as the differences:
     PAPER_F   hybrid A* warm start (straightened in its corridor), collocation, free final time (Paper F),
@@ -28,6 +29,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from planners.symbolic import SYMBOLIC
 from planners.transit.clearance import clearance_raster
 from planners.transit.config import (
     BUILD_SHOWN_S,
@@ -131,20 +133,26 @@ def plan_transit(
     method = MultipleShooting(PAPER_C_RK4_STEPS) if pipeline is Pipeline.PAPER_C else Collocation(COLLOCATION_DEGREE)
     progress(f"stage 2, {type(method).__name__} OCP")
     building = time.monotonic()
-    solvers = _solvers(pipeline, method, N)
-    build_s = time.monotonic() - building
-    deadline += build_s
-    if pipeline is Pipeline.PAPER_F:
-        coarse_ocp, fine_ocp = solvers
-        out, iterations = _coarse_to_fine(ocp_input, coarse_ocp, fine_ocp, deadline)
-    else:
-        if pipeline is Pipeline.COLD:  # no guess: every variable where CasADi puts one without, at zero (t_f at t_f*)
-            X_guess, U_guess = np.zeros_like(X_guess), np.zeros_like(U_guess)
-        out = solvers[0].solve(_guessing(ocp_input, X_guess, U_guess, tf_guess), deadline)
-        iterations = f"{out.iterations} iterations"
+    # SYMBOLIC from here to the end of the solves: waiting for it is waiting for a build under way in
+    # this process (planners.prebuild's, or another plan's), so it counts as build time, and no other
+    # build can take it between this plan's solves.
+    with SYMBOLIC:
+        built = solvers(pipeline, method, N)
+        build_s = time.monotonic() - building
+        deadline += build_s
+        if pipeline is Pipeline.PAPER_F:
+            coarse_ocp, fine_ocp = built
+            out, iterations = _coarse_to_fine(ocp_input, coarse_ocp, fine_ocp, deadline)
+        else:
+            if (
+                pipeline is Pipeline.COLD
+            ):  # no guess: every variable where CasADi puts one without, at zero (t_f at t_f*)
+                X_guess, U_guess = np.zeros_like(X_guess), np.zeros_like(U_guess)
+            out = built[0].solve(_guessing(ocp_input, X_guess, U_guess, tf_guess), deadline)
+            iterations = f"{out.iterations} iterations"
     times = {"search_s": search_s, "build_s": build_s, "ocp_s": time.monotonic() - building - build_s}
-    built = f" after {build_s:.2f} s building its solvers" if build_s >= BUILD_SHOWN_S else ""
-    progress(f"stage 2 {OUTCOMES[out.status]} in {times['ocp_s']:.2f} s{built}, {iterations}")
+    waited = f" after {build_s:.2f} s building its solvers" if build_s >= BUILD_SHOWN_S else ""
+    progress(f"stage 2 {OUTCOMES[out.status]} in {times['ocp_s']:.2f} s{waited}, {iterations}")
     if out.status is not PlanStatus.EXACT:
         sentence = (
             "The optimisation ran out of time."
@@ -158,7 +166,7 @@ def plan_transit(
     )
 
 
-def _solvers(pipeline: Pipeline, method: Collocation | MultipleShooting, N: int) -> tuple[TransitOCP, ...]:
+def solvers(pipeline: Pipeline, method: Collocation | MultipleShooting, N: int) -> tuple[TransitOCP, ...]:
     """The stage-2 solvers a pipeline needs for N intervals, built on their first use: Paper F's coarse
     and fine ones, or the one OCP of the others."""
     if pipeline is Pipeline.PAPER_F:

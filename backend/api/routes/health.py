@@ -24,5 +24,6 @@ async def health(request: Request) -> Health:
         update={
             "components": services.components(),
             "vessels": [services.vessel_health(v) for v in settings.vessels],
+            "planners_ready": services.planners_ready,
         }
     )

@@ -4,7 +4,7 @@
 worker process (backend.plan_pool), awaited, so the event loop keeps serving telemetry and no plan
 shares a process with a 10 Hz loop; progress goes to the workers' log. A start or goal that cannot
 be planned from is a 422 with the planner's sentence; an unreachable goal or a spent time budget (the
-time queued counts) is a 200 whose status says so, with no points.
+time queued counts, but not waiting for a solver's build) is a 200 whose status says so, with no points.
 
 `POST /plans/docking` runs one solve of Paper G's docking MPC (planners.docking) from the start at
 rest, and returns the convex set it kept to; a goal outside that set gives status "approximate" and
@@ -41,12 +41,14 @@ BUSY = {503: {"description": "The planners are busy, or a worker stopped during 
 )
 async def plan_transit_leg(body: TransitPlanCreate, _role: CurrentObserver, services: ServicesDep) -> TransitPlanPublic:
     """An energy-optimal trajectory from start to goal, at rest at both, keeping clearance_m from land."""
-    deadline_at = time.monotonic() + body.time_budget_s
+    asked_at = time.monotonic()
     _harbour(body.map)
     wind = body.wind
     wind_ne = wind_ne_from(wind.speed, math.radians(wind.from_deg)) if wind is not None else (0.0, 0.0)
     start, goal = ((p.north, p.east, p.psi) for p in (body.start, body.goal))
-    result = await services.plans.run(plan_jobs.transit, body.map, start, goal, wind_ne, body.clearance_m, deadline_at)
+    result = await services.plans.run(
+        plan_jobs.transit, body.map, start, goal, wind_ne, body.clearance_m, asked_at, body.time_budget_s
+    )
     if result.status in (PlanStatus.INVALID_START, PlanStatus.INVALID_GOAL):
         raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, result.message)
     return _public(result)

@@ -1471,7 +1471,7 @@ export interface components {
             map: string;
             /**
              * Planners Ready
-             * @description true while the planners take plans; the solvers are not built ahead yet, so a size class's first plan builds them, and waits for that (stages.build_s) rather than timing out
+             * @description true once the solvers the planners need are built, at start-up in the background (FERRY_PREBUILD_PLANNERS), so a first plan is as fast as a later one; true at once when that is off. A plan asked for before is taken and waits for its build (stages.build_s), not timing out because of it
              * @default true
              */
             planners_ready?: boolean;
@@ -2511,7 +2511,7 @@ export interface components {
             start: components["schemas"]["Pose"];
             /**
              * Time Budget S
-             * @description wall-clock budget for planning (a first plan's solver build, stages.build_s, comes on top); a plan not done by then has status 'timeout'
+             * @description wall-clock budget for planning (a solver's build, a first plan's own, stages.build_s, or one the server does ahead that the plan waits for, comes on top); a plan not done by then has status 'timeout'
              * @default 60
              */
             time_budget_s?: number;
