@@ -3,6 +3,7 @@ the crosswind case; and the DP controller tracking a plan in the simulator."""
 
 from __future__ import annotations
 
+import threading
 import time
 
 import numpy as np
@@ -110,6 +111,40 @@ def test_a_solver_build_does_not_count_against_the_deadline(paper_h_plans, monke
     result = plan_transit(problem(PAPER_H_LEGS["transit_2"]), deadline_s=60.0)
     assert result.status is PlanStatus.EXACT, result.message
     assert result.solve_times["build_s"] >= 2000.0 > result.solve_times["ocp_s"]
+
+
+def test_waiting_for_a_build_under_way_does_not_count_against_the_deadline(paper_h_plans, monkeypatch):
+    """A plan whose solvers are built, asked while another build holds SYMBOLIC in this process (a
+    server's prebuild, backend.prebuild), waits for it and is not timed out because of it (issue 20).
+    The build holds it for 1000 s of a monotonic clock moved on while the plan waits."""
+    real_monotonic, real_lock, skipped = time.monotonic, planner.SYMBOLIC, [0.0]
+    waiting, held = threading.Event(), threading.Event()
+
+    class Watched:
+        """planner.SYMBOLIC, saying when the plan starts to wait for it."""
+
+        def __enter__(self):
+            waiting.set()
+            return real_lock.__enter__()
+
+        def __exit__(self, *exc):
+            return real_lock.__exit__(*exc)
+
+    def build_under_way():
+        with real_lock:
+            held.set()
+            waiting.wait(timeout=30.0)
+            skipped[0] += 1000.0
+
+    monkeypatch.setattr(time, "monotonic", lambda: real_monotonic() + skipped[0])
+    monkeypatch.setattr(planner, "SYMBOLIC", Watched())
+    builder = threading.Thread(target=build_under_way)
+    builder.start()
+    held.wait(timeout=30.0)
+    result = plan_transit(problem(PAPER_H_LEGS["transit_2"]), deadline_s=60.0)
+    builder.join()
+    assert waiting.is_set() and result.status is PlanStatus.EXACT, result.message
+    assert result.solve_times["build_s"] >= 1000.0 > result.solve_times["ocp_s"]
 
 
 def test_unreachable_goal_is_infeasible_at_once():
