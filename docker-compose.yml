@@ -53,6 +53,7 @@ services:
       FERRY_OBSERVER_TOKEN: ${FERRY_OBSERVER_TOKEN:?set FERRY_OBSERVER_TOKEN}
       FERRY_DATA_DIR: /data
       FERRY_LINK_ACTION: ${FERRY_LINK_ACTION:-continue}
+      FERRY_PREBUILD_PLANNERS: ${FERRY_PREBUILD_PLANNERS:-true}
     ports: ["8000:8000", "8080:8080"]
     volumes: ["ferry-data:/data"]
 
