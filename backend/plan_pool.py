@@ -7,14 +7,14 @@
 
 A plan takes seconds of CPU: in the web server's process it would hold the GIL from the event loop (and,
 where the vessel side runs in the same process, as in the API tests, from it), and two plans on threads
-once crashed libcasadi (issue 16). So each runs in a worker process, forked on the first plan from
-multiprocessing's fork server, a fresh interpreter that has imported the `preload` modules once (not
-from the server itself, whose Zenoh and CasADi threads a fork would copy mid-flight). A worker so starts
-in milliseconds, and a server that is never asked for a plan never pays for one. More than `max_waiting`
-plans waiting, or a worker that dies, is PlannersUnavailable (a 503 with a sentence and Retry-After); a
-dead worker's pool is replaced. A server that dies however it dies (a crash, a `kill -9`) takes its
-workers and their fork server with it: neither notices on its own, and a plan running on for nobody
-takes the CPU the vessel side shares.
+once crashed libcasadi (issue 16). So each runs in a worker process, forked on the first plan (or
+prebuild step) from multiprocessing's fork server, a fresh interpreter that has imported the `preload`
+modules once (not from the server itself, whose Zenoh and CasADi threads a fork would copy mid-flight).
+A worker so starts in milliseconds, and a server never asked for a plan, nor to prebuild, never pays
+for one. More than `max_waiting` plans waiting, or a worker that dies, is PlannersUnavailable (a 503
+with a sentence and Retry-After); a dead worker's pool is replaced. A server that dies however it dies
+(a crash, a `kill -9`) takes its workers and their fork server with it: neither notices on its own,
+and a plan running on for nobody takes the CPU the vessel side shares.
 
 `prebuild` builds a server's solvers ahead of its first plan (issue 20), one step a job, each submitted
 when the one before is done: a plan asked for meanwhile queues behind the step under way only, and the

@@ -65,7 +65,7 @@ class Services:
     broadcaster: Broadcaster
     db: Database
     plans: PlanPool = field(default_factory=lambda: PlanPool(PLAN_WORKERS, PLAN_MAX_WAITING, (plan_jobs.__name__,)))
-    """The API's plans (`POST /plans/...`), in worker processes started on the first one."""
+    """The API's plans (`POST /plans/...`), in worker processes started on the first one (or by the prebuild)."""
     prebuild: Prebuild | None = None
     """The solvers built ahead (settings.prebuild_planners), for the runner and the API; None: off."""
     view3d: View3D | None = None
