@@ -109,8 +109,9 @@ handful of solvers."""
 PREBUILT_INTERVAL_CLASSES = (250, 300, 200, 150, 350, 400, 450, 500)
 """Choice: the size classes a server builds at start-up (planners.prebuild), most used first: those of
 `bench.transit_legs`' 40 seeded legs of 80-600 m on brattora and ravnkloa (250: 12 legs, 300: 9, 200: 5,
-150: 5, 350: 4, 450: 3, 500: 2) and of the Paper H legs (400, 500). About 60 s of CPU in all (2.2 s per
-100 intervals); the longer classes, for legs past 600 m, are built on their first plan."""
+150: 5, 350: 4, 450: 3, 500: 2) and of the Paper H legs (400, 500). About 50-60 s of CPU and 1.6 GB
+of memory in all (2.2 s and about 60 MB per 100 intervals; docs/tuning.md); the longer classes, for
+legs past 600 m, are built on their first plan."""
 MUMPS_OPTIONS = {"mumps_scaling": 0, "mumps_permuting_scaling": 0}
 """Choice: MUMPS's own scalings off (Ipopt's NLP scaling stays on), because the solves were faster in the
 same iterations without them; see docs/tuning.md."""
