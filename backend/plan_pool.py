@@ -31,6 +31,7 @@ import os
 import select
 import signal
 import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -78,6 +79,7 @@ class PlanPool:
         self._prebuild = asyncio.get_running_loop().create_task(self._build(build))
 
     async def _build(self, build: Callable[[str], object]) -> None:
+        started = time.monotonic()
         for step in self.steps:
             executor = self._current()
             try:
@@ -87,6 +89,7 @@ class PlanPool:
             except Exception:  # a failed build is a plan's build later, not a server that never gets ready
                 log.exception("building %s ahead failed; its first plan builds it", step)
             self.built += 1
+        log.info("the API's planner solvers are built, in %.1f s", time.monotonic() - started)
 
     async def run(self, fn: Callable[..., T], *args) -> T:
         """fn(*args) in a worker; fn and its arguments must pickle (a module-level function)."""
