@@ -8,8 +8,10 @@ CasADi's expression nodes are reference-counted without atomics (the pip build l
 WITH_THREADSAFE_SYMBOLICS off), so two threads building at once corrupt the heap. That was issue 16's
 SIGSEGV: two concurrent transit plans each built their own copy of a size class's solver (functools.cache
 lets both threads in) and crashed libcasadi in Opti.solve in 3 of 4 tries. A transit solve holds SYMBOLIC
-throughout: its deadline callback is Python, handed CasADi matrices every iteration. A built nlpsol's
-numeric solve needs only its own lock (its warm start and stats are per solver): planners.nlp.Nlp keeps one.
+throughout: its deadline callback is Python, handed CasADi matrices every iteration (and a transit plan
+from its solvers' look-up to its last solve, so that a wait for a build counts as its build time). A
+built nlpsol's numeric solve needs only its own lock (its warm start and stats are per solver):
+planners.nlp.Nlp keeps one.
 """
 
 from __future__ import annotations
