@@ -6,10 +6,10 @@ plans asked for throughout and two busy processes beside it (load average above 
 Two shapes, one after the other in the same run: `supervised` is `make run` (backend/run.py: the
 simulator, the DP node and the web server in processes of their own), `embedded` the shape before
 issue 16 (the simulator and the DP node inside the web server's process, bench/_embedded.py), for
-comparison. This process only joins the bus, so it knows when each nav message was published
-(loopback hop ~0.2 ms) and when each DP command went out; the load runs in a process of its own,
-so its work never delays those timestamps (time.monotonic is the system-wide monotonic clock, the
-same in every process). It times:
+comparison, each timed once GET /health says its planners are ready (issue 20). This process only
+joins the bus, so it knows when each nav message was published (loopback hop ~0.2 ms) and when each
+DP command went out; the load runs in a process of its own, so its work never delays those
+timestamps (time.monotonic is the system-wide monotonic clock, the same in every process). It times:
 - delivery latency, simulator publish -> WebSocket client (goal p99 < 50 ms);
 - the DP node's command period meanwhile, as jitter from 100 ms (goal p99 < 20 ms), and its largest
   gap (goal < 150 ms);
@@ -45,6 +45,8 @@ TOKEN = "bench"
 VESSEL = "milliampere"
 CLIENTS = 50
 GET_RATE_HZ, GET_SECONDS = 500, 10
+READY_TIMEOUT_S = 900.0
+"""How long the backend may take to start and build its planners' solvers (minutes under load)."""
 GET_CONNECTIONS = 32
 """Keep-alive connections the GET load spreads over: at 20 ms a request, 500 req/s needs 10 busy."""
 
@@ -114,13 +116,17 @@ def get_state_load() -> list[float]:
 
 
 def wait_until_up() -> None:
-    for _ in range(200):
+    """Until the backend answers and says its planners are ready: the figures are of a server at work,
+    not of one still building its solvers at start-up (backend.prebuild, a minute or more of CPU)."""
+    deadline = time.monotonic() + READY_TIMEOUT_S
+    while time.monotonic() < deadline:
         try:
-            if httpx.get(f"http://127.0.0.1:{PORT}/api/v1/health", timeout=0.5).status_code == 200:
+            if httpx.get(f"http://127.0.0.1:{PORT}/api/v1/health", timeout=0.5).json()["planners_ready"]:
                 return
         except httpx.TransportError:
-            time.sleep(0.1)
-    raise RuntimeError("the backend did not start")
+            pass
+        time.sleep(0.1)
+    raise RuntimeError(f"the backend was not up with its planners ready within {READY_TIMEOUT_S:g} s")
 
 
 def jitter(commands: list[float], start: float, end: float) -> str:
