@@ -39,6 +39,10 @@ def seconds(paper_s: float) -> float:
 MAX_SPEED = 2.5
 """m/s, the fastest plan either layer makes: milliAmpere's top transit speed (issue 10: 1-2.5 m/s)."""
 
+LAND_MARGIN_M = 3.0
+"""m, Choice: a plan's centre keeps this far from land, half milliAmpere's 5 m length and 0.5 m; the
+short-term layer's water check (ShortTermConfig.land_margin) and, with more, the mid-level's sets."""
+
 RULE_8_COURSE_CHANGE = math.radians(20.0)
 """rad, Choice: the least course alteration a duty to act (HO, GW, EM) commits to, from the course it
 began on. COLREGs Rule 8(b): an alteration "large enough to be readily apparent", and "a succession of
@@ -122,6 +126,21 @@ class MidLevelConfig:
     speed_bounds: tuple[float, float] = (0.5, MAX_SPEED)
     """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give). Choice: milliAmpere's 1-2.5 m/s
     transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
+    land_rows: int = 8
+    """K, the half-planes of each step's convex set of water (planners.colav.water), as the docking
+    MPC's K (Paper G Table 2). Choice: the harbour maps' sets have at most 8 non-redundant rows."""
+    land_margin: float = LAND_MARGIN_M + 0.5
+    """m, how far inside its sets of water the plan keeps. Choice: 0.5 m more than the short-term layer's
+    water check asks, so that the mid-level plan itself always passes it."""
+    land_reach: float = 15.0
+    """m, Choice: a face of a set farther than this beyond the warm start's path is left out of the NLP,
+    whose every Ipopt iteration grows with its rows (all 8 of every step doubled the solve time in open
+    water); a plan that crosses one is solved once more with every face."""
+    k_land: float = 1e4
+    """Choice: the cost per metre a step's segment lies outside its set of water (an exact penalty: a
+    plan that can keep inside does; one that cannot, from a start already too near land, comes back
+    in instead of failing, as the docking OCP's set slack does, Paper G §IV-A). Far above every other
+    cost's gradient (K_ξ up to 100, the potentials' K = 40)."""
     max_targets: int = 3
     """Choice: obstacle slots in the NLP, built once; unused slots are switched off by a parameter."""
     max_iterations: int = 100  # Choice: Ipopt's limit per homotopy step, twice what a converging one takes
@@ -171,9 +190,7 @@ class ShortTermConfig:
     Starboard branches then cost w_port per rad as well, so the vessel slows down first (Rule 17 as the
     thesis background reads it: starboard and/or slowing down), because a starboard turn runs alongside a
     target crossing to starboard; see docs/tuning.md and tests/planners/colav."""
-    land_margin: float = (
-        3.0  # m, Choice: a candidate's centre keeps this far from land (half milliAmpere's length and 0.5 m)
-    )
+    land_margin: float = LAND_MARGIN_M  # m, a candidate's centre keeps this far from land
     uncertainty_sigmas: float = 2.0
     """How many of a target's 1-sigma position uncertainty (TargetTrack.sigma, its tracker's) the safety
     radius and the domain grow by about it: the ownship keeps its distance from where the target may

@@ -39,10 +39,10 @@ from vessel.angles import wrap_angle
 
 class ColavPlanner:
     def __init__(self, cfg: ColavConfig = ColavConfig(), water: Polygon | MultiPolygon | None = None):
-        """water: where the vessel may go (HarbourMap.water), for the short-term layer; None: open water."""
+        """water: where the vessel may go (HarbourMap.water), for both layers; None: open water."""
         self.cfg = cfg
         self.tracker = SituationTracker(cfg.classifier)
-        self.mid = MidLevelMPC(cfg.mid)
+        self.mid = MidLevelMPC(cfg.mid, water)
         self.short = ShortTermLayer(cfg.short, cfg.safety_radius_m, water)
         self.trajectory: Trajectory | None = None
         self.situations: tuple[TargetSituation, ...] = ()
