@@ -123,9 +123,12 @@ class MidLevelConfig:
     (straight to K_ξ = ∞, which then finds the same plan)."""
     ellipse_axes: tuple[float, float] = (metres(600.0), metres(225.0))  # m, [x_a, y_a] of a moving obstacle, §6.1
     ellipse_eps: float = 1e-2  # ε of eq. (4), absent from Paper D. Choice
-    speed_bounds: tuple[float, float] = (0.5, MAX_SPEED)
-    """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give). Choice: milliAmpere's 1-2.5 m/s
-    transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
+    speed_bounds: tuple[float, float] = (0.0, MAX_SPEED)
+    """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give), and |r| <= chi_dot_max. Choice:
+    milliAmpere's transit speeds up to 2.5 m/s, down to a stop, which its azimuths and DP hold (Paper D's
+    Telemtron needs steerage). With 0.5 m/s, as before issue 21, an encounter running past a leg's end
+    left the vessel circling or, with the sets of water, going on along the bank; in open water the
+    suite's verdicts are the same either way (bench.colav)."""
     land_rows: int = 8
     """K, the half-planes of each step's convex set of water (planners.colav.water), as the docking
     MPC's K (Paper G Table 2). Choice: the harbour maps' sets have at most 8 non-redundant rows."""
@@ -211,6 +214,12 @@ REJOIN_TOLERANCE_M = 2.0
 back the nominal itself (time-shifted by the delay the encounter cost) instead of planning."""
 
 
+LEG_END_MOVE = (0.5, 0.2)
+"""m/s, m/s², Choice: how the vessel moves to a leg's end pose after an encounter that ran past the
+leg's end (ColavPlanner): at a docking approach's 0.5 m/s, speeding up and slowing down at the
+mid-level's planned 0.2 m/s² (MidLevelConfig.u_dot_max)."""
+
+
 @dataclass(frozen=True)
 class ColavConfig:
     classifier: ClassifierConfig = ClassifierConfig()
@@ -218,3 +227,4 @@ class ColavConfig:
     short: ShortTermConfig = ShortTermConfig()
     safety_radius_m: float = SAFETY_RADIUS_M
     rejoin_tolerance_m: float = REJOIN_TOLERANCE_M
+    leg_end: tuple[float, float] = LEG_END_MOVE

@@ -29,7 +29,7 @@ from shapely.geometry import MultiPolygon, Polygon
 
 from planners.colav.config import ColavConfig
 from planners.colav.midlevel import MidLevelMPC
-from planners.colav.reference import closest_time, relative_reference
+from planners.colav.reference import closest_time, relative_reference, translation
 from planners.colav.short_term import ShortTermLayer, Start
 from planners.colav.situation import SituationTracker, course_over_ground
 from planners.colav.types import ColavResult, Situation, TargetSituation, TargetTrack
@@ -63,7 +63,7 @@ class ColavPlanner:
         self._short_at = now
         previous = self.situations
         self.situations = self.tracker.update(eta, nu, targets)
-        if not targets and on:
+        if (not targets or (self._ended(nominal) and self._clear(True))) and on:
             self.trajectory = _shifted(nominal, now - self._match)
             return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag, clear=True)
         mid, times = None, {}
@@ -78,6 +78,8 @@ class ColavPlanner:
             mid = self.mid.plan(now, eta, nu, reference, self.situations, targets)
             times.update(mid.solve_times)
         plan = self.mid.trajectory if self.mid.trajectory is not None else _shifted(nominal, now - self._match)
+        if self._ended(nominal) and self._clear(True):
+            plan = translation(now, eta, nominal.eta[-1], *self.cfg.leg_end)
         choice = self.short.choose(now, eta, self._start(now, eta, nu), plan, targets, self.situations)
         self.trajectory = choice.trajectory
         status = PlanStatus.EXACT if choice.clearance >= self.cfg.safety_radius_m else PlanStatus.APPROXIMATE
@@ -94,6 +96,14 @@ class ColavPlanner:
 
     def _clear(self, on_nominal: bool) -> bool:
         return on_nominal and all(s.situation is Situation.SAFE for s in self.situations)
+
+    def _ended(self, nominal: Trajectory) -> bool:
+        """The nominal's point nearest the vessel is within a mid-level step of its end: the leg is over
+        for the vessel. Once every target is safe, it moves straight to the leg's end pose (`translation`,
+        under the short-term layer's checks of water and targets), and within the rejoin tolerance of it
+        the encounter is over. The mid-level does not bring it there: from rest, facing away from its
+        reference, its NLP ran to its iteration limit every time (tests/planners/colav/test_leg_ends.py)."""
+        return self._match >= nominal.t[-1] - self.cfg.mid.step_s
 
     def _on(self, nominal: Trajectory, eta: np.ndarray) -> bool:
         return float(np.hypot(*(nominal.sample(self._match).eta[:2] - eta[:2]))) <= self.cfg.rejoin_tolerance_m

@@ -6,6 +6,7 @@ simulator plant at 10 Hz, against sim.traffic targets (which never give way unle
     on_collision_course(tid, t_e, relative_course_deg, speed, offset_m, turn) -> Target
     SUITE                                        the parametric suite of issue 10, in open water
     HARBOUR_SUITE                                the same encounters in Brattøra and Ravnkloa (issue 21)
+    LEG_ENDS                                     encounters still running when the nominal ends (issue 21)
     run(scenario) -> Run                         tracks, situations, solve times, time lost, land clearance
 
 A placed scenario runs in the map's frame, its planner given the map's water; the Run is given back in
@@ -85,6 +86,8 @@ class Scenario:
         if self.length_m is not None:
             braking_m = NOMINAL_SPEED**2 / (2 * STOPPING)
             brake_t = (self.length_m - braking_m) / NOMINAL_SPEED
+            t = np.append(t[t < brake_t + NOMINAL_SPEED / STOPPING], brake_t + NOMINAL_SPEED / STOPPING)
+            zero = np.zeros_like(t)  # a transit plan ends where it comes to rest
             u = np.clip(NOMINAL_SPEED - STOPPING * (t - brake_t), 0.0, NOMINAL_SPEED)
         north = np.concatenate([[0.0], np.cumsum(0.5 * (u[1:] + u[:-1]) * np.diff(t))])  # exact for u piecewise linear
         return kinematic_trajectory(t, north, zero, zero, u, zero)
@@ -171,6 +174,25 @@ HARBOUR_SUITE = tuple(
     )
 )
 """SUITE in each of PLACES, where its targets keep to water (a target crossing a 100 m canal from land is none)."""
+
+
+LEG_ENDS = (
+    Scenario(
+        "leg's end across Ravnkloa, crossing from starboard (give way)",
+        (on_collision_course("gw", 65.0, -90.0, 1.0),),
+        150.0,
+        Placement("ravnkloa", (-40.0, 0.0), 0.0),
+        80.0,
+    ),
+    Scenario(
+        "leg's end across Ravnkloa, crossing from port (stand on)",
+        (on_collision_course("so", 65.0, 90.0, 1.0),),
+        150.0,
+        Placement("ravnkloa", (-40.0, 0.0), 0.0),
+        80.0,
+    ),
+)
+"""Issue 21: encounters still running when the nominal has ended at rest, berth to berth across the canal."""
 
 
 @dataclass(frozen=True)
