@@ -51,6 +51,12 @@ above the evaluator's 15 (tests/utils/colreg_checks), because the DP's tracking 
 (docs/tuning.md)."""
 
 
+SAFETY_RADIUS_M = 10.0
+"""Choice: centre-to-centre distance below which two hulls may touch: half milliAmpere's 5 m plus
+half a 10 m harbour boat, and 2.5 m to spare. The evaluator's collision test and the short-term
+layer's hard penalty; and the emergency distance of the classifier (ClassifierConfig.d_em)."""
+
+
 # ---- situation classifier (Paper D §4.2, Table 2)
 
 
@@ -67,6 +73,14 @@ class ClassifierConfig:
     axis x_a, 600 m at sea and 30 m here: an emergency begins when a target would come that close
     within t_crit^EM (5 s), room for milliAmpere to stop (about 4 s from 1.5 m/s) or turn away; less
     let an overtaking target pass too close (docs/tuning.md)."""
+    d_em: float = SAFETY_RADIUS_M
+    """m, the emergency distance: a target in any situation whose predicted d_CPA is below it, when
+    the range falls to d_crit within t_crit^EM (eq. 12), is an emergency (issue 21; Paper D §6, future
+    work 2 and limitation 3: from HO, GW and OT, and from an overtaking geometry, not only through SF
+    from GW or HO). Choice: the safety radius, as a predicted CPA inside it is a collision on the
+    present courses; the duties' own manoeuvres pass wider (17-25 m, bench.colav), so they stay
+    theirs. The stand-on states need no such distance: a give-way vessel that lets the range fall to
+    d_crit has failed to act (Rule 17's second part)."""
     theta: tuple[float, float, float] = (math.radians(22.5), math.radians(90.0), math.radians(112.5))
     """θ1, θ2, θ3, Paper D §4.2.3 (Fig. 5, after Tam & Bucknall 2010)."""
     eps_speed: float = 1e-3  # m/s, the ε of eq. (9): below it t_CPA = 0. Choice.
@@ -203,11 +217,6 @@ class ShortTermConfig:
     (tests/missions/test_colav.py, stand-on through AIS): with none the ownship passed 9.9 m astern
     of the target that never gave way, inside the 10 m safety radius, against 10.7 m on ground truth."""
 
-
-SAFETY_RADIUS_M = 10.0
-"""Choice: centre-to-centre distance below which two hulls may touch: half milliAmpere's 5 m plus
-half a 10 m harbour boat, and 2.5 m to spare. The evaluator's collision test and the short-term
-layer's hard penalty."""
 
 REJOIN_TOLERANCE_M = 2.0
 """Choice: with no target reported and the vessel this near the nominal trajectory, ColavPlanner hands
