@@ -9,7 +9,8 @@ clearance to land, the situations detected per target, the evaluator's verdicts 
 against the nominal plan; per suite the mid-level iteration time (all its homotopy steps, and the
 sets of water) p50/p95/max over every solve of every scenario, wall and CPU. Paper D at its scale:
 0.60 s mean, 2.1 s max; goal here p95 < 0.2 s. On shared cores the wall time carries the load.
-Last, how many mid-level iterations failed and kept the previous plan (Paper D §4.5).
+Then the CPU time of the iterations that converged alone (a failed one runs to Ipopt's limits), and
+how many mid-level iterations failed and kept the previous plan (Paper D §4.5).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ SHORT = {
 
 
 def suite(title: str, scenarios: tuple[Scenario, ...], cfg: ColavConfig) -> None:
-    wall, cpu, failures = [], [], 0
+    wall, cpu, failures, solved = [], [], 0, []
     print(f"\n{title}")
     print(f"{'scenario':<72} {'min d (m)':>9} {'land (m)':>8}  {'situations':<34} {'lost (s)':>8}  verdicts")
     for scenario in scenarios:
@@ -41,6 +42,7 @@ def suite(title: str, scenarios: tuple[Scenario, ...], cfg: ColavConfig) -> None
         wall += result.mid_solve_s
         cpu += result.mid_cpu_s
         failures += result.mid_failures
+        solved += result.mid_solved
         situations = " ".join(f"{tid}:{'>'.join(SHORT[s] for s in roles)}" for tid, roles in evaluation.roles.items())
         verdicts = ", ".join(f"{v.target} {v.check} {'ok' if v.passed else 'FAIL'}" for v in evaluation.verdicts[1:])
         collision = "no collision ok" if evaluation.verdicts[0].passed else "COLLISION"
@@ -49,7 +51,12 @@ def suite(title: str, scenarios: tuple[Scenario, ...], cfg: ColavConfig) -> None
             f"{evaluation.time_lost_s:8.1f}  {collision}; {verdicts}",
             flush=True,
         )
-    for name, times in (("wall", wall), ("CPU", cpu)):
+    converged = np.array(solved)
+    for name, times in (
+        ("wall", np.array(wall)),
+        ("CPU", np.array(cpu)),
+        ("CPU, converged ones", np.array(cpu)[converged]),
+    ):
         p50, p95 = np.percentile(times, [50, 95])
         print(
             f"mid-level iteration, {name}: p50 {p50:.3f} s, p95 {p95:.3f} s, max {max(times):.3f} s over {len(times)} "

@@ -206,6 +206,7 @@ class Run:
     mid_solve_s: list[float]  # wall s per mid-level iteration (all its homotopy steps)
     mid_cpu_s: list[float]  # CPU s of the same
     mid_failures: int  # mid-level iterations that kept the previous plan
+    mid_solved: list[bool]  # per mid-level iteration: it converged (a plan), or failed and kept the last one
     time_lost_s: float
     land_clearance_m: float  # the own ship's least centre distance to land or the map's boundary; inf in open water
 
@@ -224,7 +225,7 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         start = nominal.eta[0]
     state = SimState(eta=start, nu=np.array([NOMINAL_SPEED, 0.0, 0.0]))
     traffic = list(scenario.targets) if place is None else [place.target(t) for t in scenario.targets]
-    ts, etas, nus, solves, cpu, failures = [], [], [], [], [], 0
+    ts, etas, nus, solves, cpu, failures, solved = [], [], [], [], [], 0, []
     tracks = {t.id: [] for t in traffic}
     situations = {t.id: [] for t in traffic}
     result = None
@@ -235,6 +236,7 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
             solves.append(result.mid.solve_times["mid_s"])
             cpu.append(result.mid.solve_times["mid_cpu_s"])
             failures += not result.mid
+            solved.append(bool(result.mid))
         ts.append(now)
         etas.append(state.eta)
         nus.append(state.nu)
@@ -267,6 +269,7 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         solves,
         cpu,
         failures,
+        solved,
         result.lag_s,
         clearance,
     )
