@@ -63,12 +63,13 @@ class ColavPlanner:
         self._short_at = now
         previous = self.situations
         self.situations = self.tracker.update(eta, nu, targets)
-        if (not targets or (self._ended(nominal) and self._clear(True))) and on:
+        past_end = self._ended(nominal) and self._clear(True)
+        if (not targets or past_end) and on:
             self.trajectory = _shifted(nominal, now - self._match)
             return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag, clear=True)
         mid, times = None, {}
         changed = [s.situation for s in previous] != [s.situation for s in self.situations]
-        if (
+        if not past_end and (
             self.mid.trajectory is None
             or changed
             or now >= self._mid_at + self.cfg.mid.replan_steps * self.cfg.mid.step_s
@@ -78,7 +79,7 @@ class ColavPlanner:
             mid = self.mid.plan(now, eta, nu, reference, self.situations, targets)
             times.update(mid.solve_times)
         plan = self.mid.trajectory if self.mid.trajectory is not None else _shifted(nominal, now - self._match)
-        if self._ended(nominal) and self._clear(True):
+        if past_end:
             plan = translation(now, eta, nominal.eta[-1], *self.cfg.leg_end)
         choice = self.short.choose(now, eta, self._start(now, eta, nu), plan, targets, self.situations)
         self.trajectory = choice.trajectory
@@ -102,7 +103,8 @@ class ColavPlanner:
         for the vessel. Once every target is safe, it moves straight to the leg's end pose (`translation`,
         under the short-term layer's checks of water and targets), and within the rejoin tolerance of it
         the encounter is over. The mid-level does not bring it there: from rest, facing away from its
-        reference, its NLP ran to its iteration limit every time (tests/planners/colav/test_leg_ends.py)."""
+        reference, its NLP ran to its iteration limit at every solve, even with no target and no land
+        (tests.utils.colav's LEG_ENDS, issue 21)."""
         return self._match >= nominal.t[-1] - self.cfg.mid.step_s
 
     def _on(self, nominal: Trajectory, eta: np.ndarray) -> bool:
