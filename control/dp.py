@@ -15,8 +15,10 @@ exactly. The integral is of the NED error, as in eq. (11), so a steady wind's sh
 away when the heading changes; each element of K_i int eta~ is held within the anti-windup limit.
 
 Wind feed-forward (a choice, as DP systems commonly have from their anemometer): with the
-measured wind w, tau_c gains -tau_wind(nu, psi, w) of vessel.wind, the same Blendermann load the
-simulator and Paper F's planner use, so the integral is left only the model's error to find. Without
+measured wind w, tau_ff gains -tau_wind(nu_d, psi_d, w) of vessel.wind, the same Blendermann load
+the simulator and Paper F's planner use, so the integral is left only the model's error to find; at
+the reference's pose and velocity, as the rest of eq. (10), and in full only while the reference is
+at rest (fading out by WIND_FEEDFORWARD_FADE_M_S: station keeping is where it is needed). Without
 it a beam wind above some 6 m/s outgrows Paper E's anti-windup limit (150 N) and a vessel holding
 0.5 m off its quay is pushed onto it.
 
@@ -29,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from control.config import DP_GAINS, LOOP_PERIOD_S, DPGains, GainSchedule
+from control.config import DP_GAINS, LOOP_PERIOD_S, WIND_FEEDFORWARD_FADE_M_S, DPGains, GainSchedule
 from vessel.angles import wrap_angle
 from vessel.kinetics import damping, mass_matrix, rotation
 from vessel.params import PARAMS, VesselParams
@@ -68,6 +70,9 @@ class DPController:
         kp, kd = self.schedule.at(float(np.hypot(setpoint.nu[0], setpoint.nu[1])))
         tau_fb = -(R_T @ (kp * eta_error + self.ki * self.integral) + kd * nu_error)
         tau_ff = self.M @ setpoint.nu_dot + damping(setpoint.nu, self.p) @ setpoint.nu
-        if wind_ne is not None:
-            tau_ff = tau_ff - wind_load(nu, eta[2], wind_ne, self.p)
+        if wind_ne is not None:  # at the reference, as the rest of eq. (10): a feed-forward, not a feedback
+            share = float(
+                np.interp(np.hypot(setpoint.nu[0], setpoint.nu[1]), (0.0, WIND_FEEDFORWARD_FADE_M_S), (1.0, 0.0))
+            )
+            tau_ff = tau_ff - share * wind_load(setpoint.nu, setpoint.eta[2], wind_ne, self.p)
         return tau_ff + tau_fb
