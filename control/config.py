@@ -90,12 +90,14 @@ the recorder, went that long between ticks a dozen times a transit on the two-co
 machine: the vessel held at each, and at worst never left its start. At x1 and below, and in
 lockstep ('max', where the clock waits for the runner), the limit stays STALE_AFTER_S."""
 
-WIND_FEEDFORWARD_FADE_M_S = 0.2
+WIND_FEEDFORWARD_FADE_M_S = 1.0
 """Choice: the wind's load is fed forward in full while the reference is at rest, less as it speeds
-up, and not at all from this speed (control.dp). At rest Paper E's integral limit leaves a beam wind
-above some 6 m/s unmet; under way the integral keeps up with it, and a feed-forward there changed
-which way the pods came round at a transit's start: through the beam, one pushing, which swung Paper
-H's vessel 44° off its heading, 2.06 m off its plan (0.9 m and 12° without it)."""
+up, and not at all from this speed, where DP_GAINS are the cruise gains (control.dp). At rest and at
+berthing speeds Paper E's integral limit leaves a beam wind above some 6 m/s unmet beside a quay;
+at a transit's speed, fed forward, the load changed which way the pods came round at
+the start of Paper H's first transit: through the beam, one pushing, 44° off its heading and 2.06 m
+off its plan (0.92 m and 12° without; 0.91 m and 11° with this fade). Fading out by 0.2 m/s
+instead, an undocking in 8.6 m/s touched its quay."""
 
 WIND_STALE_AFTER_S = 3.0
 """Choice: a wind measurement older than this (three of the simulator's once-a-second messages) is

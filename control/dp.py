@@ -17,8 +17,8 @@ away when the heading changes; each element of K_i int eta~ is held within the a
 Wind feed-forward (a choice, as DP systems commonly have from their anemometer): with the
 measured wind w, tau_ff gains -tau_wind(nu_d, psi_d, w) of vessel.wind, the same Blendermann load
 the simulator and Paper F's planner use, so the integral is left only the model's error to find; at
-the reference's pose and velocity, as the rest of eq. (10), and in full only while the reference is
-at rest (fading out by WIND_FEEDFORWARD_FADE_M_S: station keeping is where it is needed). Without
+the measured heading and velocity, and in full only while the reference is at rest (fading out by
+WIND_FEEDFORWARD_FADE_M_S: station keeping is where it is needed). Without
 it a beam wind above some 6 m/s outgrows Paper E's anti-windup limit (150 N) and a vessel holding
 0.5 m off its quay is pushed onto it.
 
@@ -59,7 +59,8 @@ class DPController:
         self, eta, nu, setpoint: Setpoint, dt: float = LOOP_PERIOD_S, wind_ne=None
     ) -> np.ndarray:
         """tau_c = tau_ff + tau_fb, eqs. (9)-(11), for measured pose eta and body velocity nu, less the
-        wind's load where the wind [north, east] (m/s, towards) is measured; advances the integral by dt."""
+        wind's load where the wind [north, east] (m/s, towards) is measured and the reference at rest;
+        advances the integral by dt."""
         eta_error = np.asarray(eta, dtype=float) - setpoint.eta
         eta_error[2] = wrap_angle(eta_error[2])
         R_T = rotation(eta[2]).T
@@ -70,9 +71,9 @@ class DPController:
         kp, kd = self.schedule.at(float(np.hypot(setpoint.nu[0], setpoint.nu[1])))
         tau_fb = -(R_T @ (kp * eta_error + self.ki * self.integral) + kd * nu_error)
         tau_ff = self.M @ setpoint.nu_dot + damping(setpoint.nu, self.p) @ setpoint.nu
-        if wind_ne is not None:  # at the reference, as the rest of eq. (10): a feed-forward, not a feedback
-            share = float(
-                np.interp(np.hypot(setpoint.nu[0], setpoint.nu[1]), (0.0, WIND_FEEDFORWARD_FADE_M_S), (1.0, 0.0))
-            )
-            tau_ff = tau_ff - share * wind_load(setpoint.nu, setpoint.eta[2], wind_ne, self.p)
+        if wind_ne is not None:
+            speed_d = float(np.hypot(setpoint.nu[0], setpoint.nu[1]))
+            share = float(np.interp(speed_d, (0.0, WIND_FEEDFORWARD_FADE_M_S), (1.0, 0.0)))
+            # The load on the hull as it lies: taken at psi_d, it pushes a hull off its heading askew.
+            tau_ff = tau_ff - share * wind_load(nu, eta[2], wind_ne, self.p)
         return tau_ff + tau_fb
