@@ -15,7 +15,7 @@ exactly. The integral is of the NED error, as in eq. (11), so a steady wind's sh
 away when the heading changes; each element of K_i int eta~ is held within the anti-windup limit.
 
 Wind feed-forward (a choice, as DP systems commonly have from their anemometer): with the
-measured wind w, tau_ff gains -tau_wind(nu_d, psi_d, w) of vessel.wind, the same Blendermann load
+measured wind w, tau_ff gains -tau_wind(nu, psi, w) of vessel.wind, the same Blendermann load
 the simulator and Paper F's planner use, so the integral is left only the model's error to find; at
 the measured heading and velocity, and in full only while the reference is at rest (fading out by
 WIND_FEEDFORWARD_FADE_M_S: station keeping is where it is needed). Without
@@ -68,11 +68,11 @@ class DPController:
         self.integral = self.integral + eta_error * dt
         # Anti-windup: the integral is held where its contribution reaches the limit, so it unwinds at once.
         self.integral = np.clip(self.integral, -self.integral_limit / self.ki, self.integral_limit / self.ki)
-        kp, kd = self.schedule.at(float(np.hypot(setpoint.nu[0], setpoint.nu[1])))
+        speed_d = float(np.hypot(setpoint.nu[0], setpoint.nu[1]))
+        kp, kd = self.schedule.at(speed_d)
         tau_fb = -(R_T @ (kp * eta_error + self.ki * self.integral) + kd * nu_error)
         tau_ff = self.M @ setpoint.nu_dot + damping(setpoint.nu, self.p) @ setpoint.nu
         if wind_ne is not None:
-            speed_d = float(np.hypot(setpoint.nu[0], setpoint.nu[1]))
             share = float(np.interp(speed_d, (0.0, WIND_FEEDFORWARD_FADE_M_S), (1.0, 0.0)))
             # The load on the hull as it lies: taken at psi_d, it pushes a hull off its heading askew.
             tau_ff = tau_ff - share * wind_load(nu, eta[2], wind_ne, self.p)
