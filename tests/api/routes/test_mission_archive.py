@@ -38,6 +38,10 @@ def test_a_mission_is_recorded_from_start_to_end(tmp_path):
         mission_id = started(client)
         assert client.get(f"/api/v1/missions/{mission_id}/recording", headers=OBS).status_code == 200  # growing
         wait_for(lambda: client.get("/api/v1/events", headers=OBS).json(), what="some events")
+        # The plan reaches the recording at a transition or the archive's next save; under load the
+        # abort came before either (CI, session 12).
+        recorder = client.app.state.services.archive._recorders[V]
+        wait_for(lambda: recorder.foxglove._shown.get((V, "plan")) is not None, what="the plan recorded")
         client.post(f"/api/v1/missions/{mission_id}/abort", headers=OP)
         response = client.get(f"/api/v1/missions/{mission_id}/recording", headers=OBS)
     assert response.status_code == 200 and response.headers["content-type"] == "application/octet-stream"
