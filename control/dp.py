@@ -15,12 +15,12 @@ exactly. The integral is of the NED error, as in eq. (11), so a steady wind's sh
 away when the heading changes; each element of K_i int eta~ is held within the anti-windup limit.
 
 Wind feed-forward (a choice, as DP systems commonly have from their anemometer): with the
-measured wind w, tau_ff gains -tau_wind(nu, psi, w) of vessel.wind, the same Blendermann load
-the simulator and Paper F's planner use, so the integral is left only the model's error to find; at
-the measured heading and velocity, and in full only while the reference is at rest (fading out by
-WIND_FEEDFORWARD_FADE_M_S: station keeping is where it is needed). Without
-it a beam wind above some 6 m/s outgrows Paper E's anti-windup limit (150 N) and a vessel holding
-0.5 m off its quay is pushed onto it.
+measured wind w, tau_ff gains -(tau_wind(nu, psi, w) - tau_wind(nu, psi, 0)) of vessel.wind, the
+load the wind adds to the hull's own air drag in the Blendermann model the simulator and Paper F's
+planner use, so the integral is left only the model's error to find; at the measured heading and
+velocity, and in full only while the reference is at rest (fading out by WIND_FEEDFORWARD_FADE_M_S:
+station keeping is where it is needed). Without it a beam wind above some 6 m/s outgrows Paper E's
+anti-windup limit (150 N) and a vessel holding 0.5 m off its quay is pushed onto it.
 
 Feed-forward uses the identified M and D(nu) of vessel.kinetics (thesis eqs. 2.4, 2.7-2.8) rather
 than Paper E's diagonalised planning copies (eqs. A.6, A.8): one model in the repository, and the
@@ -75,5 +75,7 @@ class DPController:
         if wind_ne is not None:
             share = float(np.interp(speed_d, (0.0, WIND_FEEDFORWARD_FADE_M_S), (1.0, 0.0)))
             # The load on the hull as it lies: taken at psi_d, it pushes a hull off its heading askew.
-            tau_ff = tau_ff - share * wind_load(nu, eta[2], wind_ne, self.p)
+            # Only the wind's part: the hull's own drag through still air fed back would undamp it.
+            load = wind_load(nu, eta[2], wind_ne, self.p) - wind_load(nu, eta[2], (0.0, 0.0), self.p)
+            tau_ff = tau_ff - share * load
         return tau_ff + tau_fb
