@@ -99,6 +99,24 @@ HOLD_FAIL_S = 120.0
 holding: long enough for a GNSS fix to recover or a squall to pass, short enough that passengers are
 not kept at sea on a fault that stays."""
 
+LOOKOUT_HORIZON_S = 60.0
+"""Choice: sim seconds ahead a target's path is predicted by the look-out of Undock, Reorient and Dock
+(missions.lookout): about a docking move's length, so a boat that will cross the berth approach while
+the ferry is on it is waited for before the ferry sets off into its way."""
+
+LOOKOUT_MARGIN_M = 5.0
+"""Choice: how much wider than the footprint still to sweep the look-out keeps a target's hull: the
+Rule 8 'ample time' at a quay, where neither can turn far; the COLAV's 10 m safety radius between
+centres is about 2.5 m between hulls."""
+
+TRAFFIC_CLEAR_S = 5.0
+"""Choice: sim seconds no target may have entered the phase's footprint before a WaitForTraffic ends:
+one AIS report period (sim.ais), so one noisy report does not start the phase into a boat's way."""
+
+TRAFFIC_WAIT_FAIL_S = 300.0
+"""Choice: sim seconds a WaitForTraffic may last before the mission fails, the vessel holding: a boat
+that lies in the berth approach is for the operator to deal with."""
+
 NAV_HOLD_AFTER_S = 8.0
 """Choice: sim seconds a navigation condition lasts before the crossing holds for it: the observer
 coasts on the IMU through a brief GNSS outage or jump (issue 18 rides through 5 s jumps) and takes a

@@ -10,6 +10,7 @@ For Paper H's trial (legs Undock, Transit1, Reorient, Transit2, Dock) the declar
 
     crossing (parallel)
       faults:    clear <-> hold     (a monitor's condition holds the vessel; missions.responses)
+      traffic:   clear <-> waiting  (Undock, Reorient, Dock wait for a boat in their way; missions.lookout)
       phase:     ready -> undock -> transit_1 -> reorient -> transit_2 -> dock -> finished
                  undock -blocked-> connect -> transit_1          (Paper H Fig. 8's alternative branch)
       planning:  idle -> plan_transit_1 -> plan_transit_2 -> planned   (runs while the vessel undocks)
@@ -50,6 +51,10 @@ WATCHDOG_STATES = {"nav_lost": "NavLost"}
 FAULT_STATES = {"hold": "Hold"}
 """The faults region comes first among the crossing's: a Hold is the mission's state, the phase it
 interrupted the next of its active states."""
+TRAFFIC_STATES = {"waiting": "WaitForTraffic"}
+"""The traffic region comes next, so a wait for a boat is the state while no Hold is."""
+INTERRUPTIONS = ("Hold", "WaitForTraffic")
+"""The states that stop a phase where it is, the phase beneath still active."""
 
 
 class _ReboundTrigger(logging.Filter):
@@ -97,6 +102,12 @@ def mission_states(legs: tuple[Leg, ...]) -> list:
                     "initial": "clear",
                     "children": ["clear", "hold"],
                     "transitions": [["hold", "clear", "hold"], ["resume", "hold", "clear"]],
+                },
+                {
+                    "name": "traffic",
+                    "initial": "clear",
+                    "children": ["clear", "waiting"],
+                    "transitions": [["give_way", "clear", "waiting"], ["passed", "waiting", "clear"]],
                 },
                 {"name": "phase", "initial": "ready", "children": phase, "transitions": _phase_transitions(legs)},
                 {
@@ -157,7 +168,7 @@ def api_names(machine_states, legs: tuple[Leg, ...]) -> list[str]:
     """CONTRACT.md names of the active leaves: a Hold, the phase (or top-level state), then any planning
     state and watchdog alarm; idle regions are not listed."""
     names = {leg.state: leg.name for leg in legs} | {leg.plan_state: leg.plan_name for leg in legs}
-    names |= TOP_LEVEL | PHASE_STATES | WATCHDOG_STATES | FAULT_STATES
+    names |= TOP_LEVEL | PHASE_STATES | WATCHDOG_STATES | FAULT_STATES | TRAFFIC_STATES
     leaves = machine_states if isinstance(machine_states, list) else [machine_states]
     return [
         names[path.split(".")[2] if path.startswith("crossing.") else path]

@@ -5,6 +5,7 @@
         .tick(now, nav) -> Setpoint | None  one 10 Hz step: watchdogs, then the active phases
         .safe_mode(now, reason), .abort(now, reason), .rearm(now)
         .hold(now, reason, for_operator), .resume(now) -> Refusal | None, .stop(now, reason)   faults
+        .waiting                            a WaitForTraffic under way (missions.lookout), at each tick
         .state, .active_states, .history, .plan, .convex_set, .situations, .error, .terminal, .describe()
         .ended_by_operator                  it failed because the operator aborted or re-armed
     MissionEvent(t, level, message)         what listeners (persistence, the bus) are told
@@ -24,7 +25,8 @@ from missions import config
 from missions.continuity import ContinuousReference
 from missions.guards import AtRest
 from missions.legs import Leg, LegKind
-from missions.machine import api_names, build, describe
+from missions.lookout import crossing, swept
+from missions.machine import INTERRUPTIONS, api_names, build, describe
 from missions.phases import Context, DockingPhase, Phase, Refusal, Step, phases_for
 from planners.colav import TargetSituation
 from planners.convex_set import ConvexSet
@@ -50,6 +52,16 @@ class Held:
     reason: str
     for_operator: bool
     setpoint: Setpoint | None
+
+
+@dataclass
+class Waiting:
+    """A WaitForTraffic under way: since when, for which target, when one was last in the way, the pose held."""
+
+    since: float
+    target: str
+    seen_t: float
+    setpoint: Setpoint
 
 
 @dataclass
@@ -90,6 +102,7 @@ class Mission:
         self._refused: str | None = None
         self._nav_lost_since: float | None = None
         self.held: Held | None = None
+        self.waiting: Waiting | None = None
         self._reference = ContinuousReference()
         self._model = _Model(self)
         self.machine = build(self._model, legs)
@@ -109,7 +122,7 @@ class Mission:
     @property
     def phase(self) -> str:
         """The phase's name beneath any Hold: 'Transit1' while on Hold in it."""
-        return next(name for name in self._active_names if name != "Hold")
+        return next(name for name in self._active_names if name not in INTERRUPTIONS)
 
     @property
     def terminal(self) -> bool:
@@ -261,16 +274,45 @@ class Mission:
             return None, False
         if held is not None and held.setpoint is None:  # held without navigation: hold where it is now
             self.held = held = replace(held, setpoint=Setpoint.hold(ctx.eta))
-        for region in ("planning",) if held is not None else ("planning", "phase"):
+        if held is None:
+            self._look_out(now)
+        stopped = held or self.waiting
+        for region in ("planning",) if stopped is not None else ("planning", "phase"):
             phase = self.active.get(region)
             if phase is not None and not self.terminal:
                 step = phase.update(ctx)
                 if region == "phase":
                     setpoint, anchored = step.setpoint, step.anchored
                 self._handle(step)
-        if held is not None and not self.terminal:
-            return held.setpoint, False
+        if stopped is not None and not self.terminal:
+            return stopped.setpoint, False
         return (None if self.terminal else setpoint), anchored
+
+    def _look_out(self, now: float) -> None:
+        """Issue 21 item 2 (missions.lookout): wait, holding the pose, while a target's path enters the
+        footprint the phase still means to sweep; go on, replanned from there, once none has for
+        TRAFFIC_CLEAR_S; fail if the way stays blocked for TRAFFIC_WAIT_FAIL_S."""
+        phase, ctx, waiting = self._phase, self.ctx, self.waiting
+        ahead = phase.ahead(ctx) if phase is not None and self.running else None
+        if phase is None or ahead is None:
+            return
+        target = crossing(ctx.traffic, swept(ahead, config.LOOKOUT_MARGIN_M), config.LOOKOUT_HORIZON_S)
+        if waiting is None:
+            if target is not None:
+                self.waiting = Waiting(now, target.id, now, Setpoint.hold(ctx.eta))
+                self._fire("give_way")
+                self._emit("warning", f"{phase.name} waits for {target.id}: its course crosses the way ahead.")
+        elif target is not None:
+            self.waiting = replace(waiting, target=target.id, seen_t=now)
+            if now - waiting.since > config.TRAFFIC_WAIT_FAIL_S:
+                self._fail(
+                    f"{phase.name}: {target.id} has been in the way for more than {config.TRAFFIC_WAIT_FAIL_S:g} s."
+                )
+        elif now - waiting.seen_t >= config.TRAFFIC_CLEAR_S:
+            waited_s, self.waiting = now - waiting.since, None
+            self._fire("passed")
+            phase.resume(ctx, waited_s)
+            self._emit("info", f"{phase.name} goes on after {waited_s:.0f} s: {waiting.target} has passed.")
 
     def _without_nav(self, now: float) -> Setpoint | None:
         """Issue 7: navigation lost > 1 s -> hold position and say so; for too long -> fail, holding."""
@@ -327,6 +369,7 @@ class Mission:
         return next((self.phases[p] for p in path.split(".") if p in self.phases), None)
 
     def _leave_crossing(self) -> None:
+        self.waiting = None
         for phase in self.active.values():
             phase.exit(self.ctx)
         self.active.clear()

@@ -122,6 +122,11 @@ class Phase:
         """The trajectory's time less bus time."""
         return 0.0
 
+    def ahead(self, ctx: Context) -> np.ndarray | None:
+        """The poses (n, 3) the phase still means to move the vessel through, for the look-out
+        (missions.lookout); None where it keeps none (a transit's collision avoidance steers)."""
+        return None
+
     # ---- the phase's life
 
     def enter(self, ctx: Context) -> Refusal | None:
@@ -229,6 +234,12 @@ class DockingPhase(Phase):
     @property
     def convex_set(self) -> ConvexSet | None:
         return self._convex_set
+
+    def ahead(self, ctx: Context) -> np.ndarray:
+        """From the pose now along the plan in use (the straight line, before the first) to the goal."""
+        plan = self._plan if self._plan is not None and not self.stale else None
+        along = plan.eta[plan.t >= ctx.now] if plan is not None else np.empty((0, 3))
+        return np.vstack([ctx.eta, along, self.goal])
 
     def _check(self, ctx: Context) -> Refusal | None:
         if not hull_in_water(ctx.harbour, self.goal):
@@ -584,6 +595,12 @@ class Reorient(Phase):
         duration = max(abs(turn) / config.REORIENT_YAW_RATE, 1.0)
         self.turn = PoseSequence([(north, east, psi_now), (north, east, psi_now + turn)], [duration])
         self._guard = AtRest(self.leg.goal, config.AT_WAYPOINT)
+
+    def ahead(self, ctx: Context) -> np.ndarray:
+        """The turn's poses from the heading now at the leg's position (ten: their hull holds the rest)."""
+        north, east, psi = self.leg.goal
+        headings = ctx.eta[2] + np.linspace(0.0, wrap_angle(psi - ctx.eta[2]), 10)
+        return np.column_stack([np.full_like(headings, north), np.full_like(headings, east), headings])
 
     def resume(self, ctx: Context, held_s: float) -> None:
         """The turn again, from the heading the Hold left the vessel at."""

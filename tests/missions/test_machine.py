@@ -14,6 +14,7 @@ from missions import config
 from missions.legs import crossing_legs, waypoint_legs
 from missions.machine import all_transitions, mission_states, mission_transitions
 from missions.trials import DOCK, TRANSIT, UNDOCK
+from planners.colav import TargetTrack
 from planners.types import PlanStatus
 from tests.missions.conftest import RIVER_DOCK, RIVER_START, RIVER_TRANSIT, RIVER_UNDOCK
 from tests.utils.kinematic import KinematicVessel
@@ -203,7 +204,13 @@ def test_every_declared_transition_is_taken(kinematic):
     failed = kinematic(transit=failing_transit(PlanStatus.INFEASIBLE))
     failed.start()
     failed.run_until(lambda: failed.mission.terminal, 10.0)
-    fired = normal.fired + blocked.fired + aborted.fired + failed.fired
+    waited = kinematic()
+    waited.mission.ctx.traffic = (TargetTrack("boat", -41.0, 0.0, 0.0, 0.0, 6.0),)  # lying in the undock's way
+    waited.start()
+    assert waited.run_until(lambda: waited.mission.state == "WaitForTraffic", 1.0)
+    waited.mission.ctx.traffic = ()
+    assert waited.run_until(lambda: waited.mission.state == "Undock", config.TRAFFIC_CLEAR_S + 1.0)
+    fired = normal.fired + blocked.fired + aborted.fired + failed.fired + waited.fired
     declared = all_transitions(normal.mission.machine)
     missing = [
         t
@@ -213,7 +220,7 @@ def test_every_declared_transition_is_taken(kinematic):
             for trigger, source, dest in fired
         )
     ]
-    assert missing == [] and len(declared) == 24
+    assert missing == [] and len(declared) == 26
 
 
 def test_a_transit_with_no_plan_from_where_it_held_goes_on_along_the_plan_it_had(kinematic, ravnkloa):
