@@ -23,7 +23,7 @@ export interface StateDiagram {
 
 const PHASES = ["Ready", "Undock", "Transit", "Reorient", "Dock", "Finished"];
 const PLANNING = ["PlanTransit"];
-const OUTSIDE = ["Hold", "SafeMode", "Failed", "NavLost"];
+const OUTSIDE = ["Hold", "WaitForTraffic", "SafeMode", "Failed", "NavLost"];
 /** The states a mission ends in (missions/mission.py TERMINAL). */
 const TERMINAL = ["Finished", "Failed", "SafeMode"];
 

@@ -36,6 +36,13 @@ describe("stateDiagram", () => {
     expect(diagram.phases.find((b) => b.family === "Undock")!.status).toBe("done");
   });
 
+  it("lights a wait for traffic beside the phase it stops", () => {
+    const diagram = stateDiagram({ kind: "crossing", active_states: ["WaitForTraffic", "Dock"], history: history("Ready", "Undock") });
+    expect(diagram.outside.find((b) => b.family === "WaitForTraffic")!.status).toBe("active");
+    expect(diagram.phases.find((b) => b.family === "Dock")!.status).toBe("active");
+    expect(diagram.phases.map((b) => b.family)).not.toContain("WaitForTraffic");
+  });
+
   it("draws another kind of mission from the states it reports, in the order met", () => {
     const diagram = stateDiagram({ kind: "waypoints", active_states: ["Transit2"], history: history("Ready", "Transit1", "Reorient") });
     expect(diagram.phases.map((b) => b.family)).toEqual(["Ready", "Transit", "Reorient", "Finished"]);
