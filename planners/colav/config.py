@@ -39,12 +39,22 @@ def seconds(paper_s: float) -> float:
 MAX_SPEED = 2.5
 """m/s, the fastest plan either layer makes: milliAmpere's top transit speed (issue 10: 1-2.5 m/s)."""
 
+LAND_MARGIN_M = 3.0
+"""m, Choice: a plan's centre keeps this far from land, half milliAmpere's 5 m length and 0.5 m; the
+short-term layer's water check (ShortTermConfig.land_margin) and, with more, the mid-level's sets."""
+
 RULE_8_COURSE_CHANGE = math.radians(20.0)
 """rad, Choice: the least course alteration a duty to act (HO, GW, EM) commits to, from the course it
 began on. COLREGs Rule 8(b): an alteration "large enough to be readily apparent", and "a succession of
 small alterations ... should be avoided"; Paper D §6.2 leaves its slow course changes to tuning. 5 deg
 above the evaluator's 15 (tests/utils/colreg_checks), because the DP's tracking takes some of it off
 (docs/tuning.md)."""
+
+
+SAFETY_RADIUS_M = 10.0
+"""Choice: centre-to-centre distance below which two hulls may touch: half milliAmpere's 5 m plus
+half a 10 m harbour boat, and 2.5 m to spare. The evaluator's collision test and the short-term
+layer's hard penalty; and the emergency distance of the classifier (ClassifierConfig.d_em)."""
 
 
 # ---- situation classifier (Paper D §4.2, Table 2)
@@ -63,6 +73,14 @@ class ClassifierConfig:
     axis x_a, 600 m at sea and 30 m here: an emergency begins when a target would come that close
     within t_crit^EM (5 s), room for milliAmpere to stop (about 4 s from 1.5 m/s) or turn away; less
     let an overtaking target pass too close (docs/tuning.md)."""
+    d_em: float = SAFETY_RADIUS_M
+    """m, the emergency distance: a target in any situation whose predicted d_CPA is below it, when
+    the range falls to d_crit within t_crit^EM (eq. 12), is an emergency (issue 21; Paper D §6, future
+    work 2 and limitation 3: from HO, GW and OT, and from an overtaking geometry, not only through SF
+    from GW or HO). Choice: the safety radius, as a predicted CPA inside it is a collision on the
+    present courses; the duties' own manoeuvres pass wider (17-25 m, bench.colav), so they stay
+    theirs. The stand-on states need no such distance: a give-way vessel that lets the range fall to
+    d_crit has failed to act (Rule 17's second part)."""
     theta: tuple[float, float, float] = (math.radians(22.5), math.radians(90.0), math.radians(112.5))
     """θ1, θ2, θ3, Paper D §4.2.3 (Fig. 5, after Tam & Bucknall 2010)."""
     eps_speed: float = 1e-3  # m/s, the ε of eq. (9): below it t_CPA = 0. Choice.
@@ -119,9 +137,27 @@ class MidLevelConfig:
     (straight to K_ξ = ∞, which then finds the same plan)."""
     ellipse_axes: tuple[float, float] = (metres(600.0), metres(225.0))  # m, [x_a, y_a] of a moving obstacle, §6.1
     ellipse_eps: float = 1e-2  # ε of eq. (4), absent from Paper D. Choice
-    speed_bounds: tuple[float, float] = (0.5, MAX_SPEED)
-    """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give). Choice: milliAmpere's 1-2.5 m/s
-    transit speeds with room to slow down to steerage, and |r| <= chi_dot_max."""
+    speed_bounds: tuple[float, float] = (0.0, MAX_SPEED)
+    """m/s, u_r in X_r (Paper D eq. 33, whose four rows it does not give), and |r| <= chi_dot_max. Choice:
+    milliAmpere's transit speeds up to 2.5 m/s, down to a stop, which its azimuths and DP hold (Paper D's
+    Telemtron needs steerage). With 0.5 m/s, as before issue 21, an encounter running past a leg's end
+    left the vessel circling or, with the sets of water, going on along the bank; in open water the
+    suite's verdicts are the same either way (bench.colav)."""
+    land_rows: int = 8
+    """K, the half-planes of each step's convex set of water (planners.colav.water), as the docking
+    MPC's K (Paper G Table 2). Choice: the harbour maps' sets have at most 8 non-redundant rows."""
+    land_margin: float = LAND_MARGIN_M + 0.5
+    """m, how far inside its sets of water the plan keeps. Choice: 0.5 m more than the short-term layer's
+    water check asks, so that the mid-level plan itself always passes it."""
+    land_reach: float = 15.0
+    """m, Choice: a face of a set farther than this beyond the warm start's path is left out of the NLP,
+    whose every Ipopt iteration grows with its rows (all 8 of every step doubled the solve time in open
+    water); a plan that crosses one is solved once more with every face."""
+    k_land: float = 1e4
+    """Choice: the cost per metre a step's segment lies outside its set of water (an exact penalty: a
+    plan that can keep inside does; one that cannot, from a start already too near land, comes back
+    in instead of failing, as the docking OCP's set slack does, Paper G §IV-A). Far above every other
+    cost's gradient (K_ξ up to 100, the potentials' K = 40)."""
     max_targets: int = 3
     """Choice: obstacle slots in the NLP, built once; unused slots are switched off by a parameter."""
     max_iterations: int = 100  # Choice: Ipopt's limit per homotopy step, twice what a converging one takes
@@ -171,9 +207,7 @@ class ShortTermConfig:
     Starboard branches then cost w_port per rad as well, so the vessel slows down first (Rule 17 as the
     thesis background reads it: starboard and/or slowing down), because a starboard turn runs alongside a
     target crossing to starboard; see docs/tuning.md and tests/planners/colav."""
-    land_margin: float = (
-        3.0  # m, Choice: a candidate's centre keeps this far from land (half milliAmpere's length and 0.5 m)
-    )
+    land_margin: float = LAND_MARGIN_M  # m, a candidate's centre keeps this far from land
     uncertainty_sigmas: float = 2.0
     """How many of a target's 1-sigma position uncertainty (TargetTrack.sigma, its tracker's) the safety
     radius and the domain grow by about it: the ownship keeps its distance from where the target may
@@ -184,14 +218,15 @@ class ShortTermConfig:
     of the target that never gave way, inside the 10 m safety radius, against 10.7 m on ground truth."""
 
 
-SAFETY_RADIUS_M = 10.0
-"""Choice: centre-to-centre distance below which two hulls may touch: half milliAmpere's 5 m plus
-half a 10 m harbour boat, and 2.5 m to spare. The evaluator's collision test and the short-term
-layer's hard penalty."""
-
 REJOIN_TOLERANCE_M = 2.0
 """Choice: with no target reported and the vessel this near the nominal trajectory, ColavPlanner hands
 back the nominal itself (time-shifted by the delay the encounter cost) instead of planning."""
+
+
+LEG_END_MOVE = (0.5, 0.2)
+"""m/s, m/s², Choice: how the vessel moves to a leg's end pose after an encounter that ran past the
+leg's end (ColavPlanner): at a docking approach's 0.5 m/s, speeding up and slowing down at the
+mid-level's planned 0.2 m/s² (MidLevelConfig.u_dot_max)."""
 
 
 @dataclass(frozen=True)
@@ -201,3 +236,4 @@ class ColavConfig:
     short: ShortTermConfig = ShortTermConfig()
     safety_radius_m: float = SAFETY_RADIUS_M
     rejoin_tolerance_m: float = REJOIN_TOLERANCE_M
+    leg_end: tuple[float, float] = LEG_END_MOVE

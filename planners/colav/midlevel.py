@@ -1,11 +1,13 @@
 """The mid-level COLAV: one MPC iteration of Paper D §4 (reference §1.3) from the measured state.
 
-    MidLevelMPC(cfg).plan(now, eta, nu, reference, situations, targets) -> PlanResult
+    MidLevelMPC(cfg, water).plan(now, eta, nu, reference, situations, targets) -> PlanResult
 
 Each iteration fills the NLP's target slots from the COLREGs situations (SO and EM dropped from the
-constraints and weighed as a stand-on cost instead, HO and GW given their potentials), then runs the
-homotopy K_ξ = 0.1 ... ∞ (§4.5), the first step warm from the previous iteration's solution shifted
-to now, every later one warm from the step before. The first plan of a HO or GW duty turns at least
+constraints and weighed as a stand-on cost instead, HO and GW given their potentials) and each step's
+convex set of water from the map about the warm start's path (planners.colav.water: the faces near
+that path are the NLP's constraints, and a plan that crosses another is solved again with all), then
+runs the homotopy K_ξ = 0.1 ... ∞ (§4.5), the first step warm from the previous iteration's solution
+shifted to now, every later one warm from the step before. The first plan of a HO or GW duty turns at least
 cfg.min_course_change to starboard (Rule 8(b)). A failed iteration keeps the previous plan in use
 (reference §1.3 step 7) and says so in its status. Pure: no clock, no I/O.
 """
@@ -14,14 +16,18 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 
 import numpy as np
+from shapely.geometry import MultiPolygon, Polygon
 
 from planners.colav.config import MidLevelConfig
 from planners.colav.costs import log_ellipse
 from planners.colav.mid_ocp import SLOT, MidLevelOCP, MidParams, MidSolution
 from planners.colav.reference import kinematic_trajectory
 from planners.colav.types import Situation, TargetSituation, TargetTrack
+from planners.colav.water import HorizonWater, near, outside
+from planners.convex_set import PLAN_TOLERANCE_M
 from planners.nlp import plan_status
 from planners.symbolic import built_once
 from planners.types import PlanResult, PlanStatus, Trajectory
@@ -32,9 +38,10 @@ FAR_M = 1e4
 
 
 @built_once
-def shared_ocp(cfg: MidLevelConfig) -> MidLevelOCP:
-    """One built solver per configuration, shared by every vessel's transit (its solves take its lock)."""
-    return MidLevelOCP(cfg)
+def shared_ocp(cfg: MidLevelConfig, land: bool) -> MidLevelOCP:
+    """One built solver per configuration, with or without land, shared by every vessel's transit (its
+    solves take its lock)."""
+    return MidLevelOCP(cfg, land)
 
 
 def target_slots(
@@ -72,9 +79,12 @@ def target_slots(
 
 
 class MidLevelMPC:
-    def __init__(self, cfg: MidLevelConfig = MidLevelConfig()):
+    def __init__(self, cfg: MidLevelConfig = MidLevelConfig(), water: Polygon | MultiPolygon | None = None):
+        """water: where the vessel may go (HarbourMap.water); None: open water."""
         self.cfg = cfg
-        self.ocp = shared_ocp(cfg)
+        self.ocp = shared_ocp(cfg, water is not None)
+        self.water = HorizonWater(water, self.ocp.rows, cfg.land_margin)
+        self.sets: tuple[np.ndarray, np.ndarray] | None = None  # the last solve's (A, b), per step
         self.trajectory: Trajectory | None = None
         self._solution: MidSolution | None = None
         self._solved_at = -math.inf
@@ -106,10 +116,14 @@ class MidLevelMPC:
         params = MidParams(
             eta0, float(np.hypot(nu[0], nu[1])), np.asarray(reference, float), slots, stand_on, min_heading
         )
+        started, cpu, solution = time.perf_counter(), time.process_time(), None
         w, previous = self._warm(now, params), None
+        guess = w[: 3 * (self.cfg.steps + 1)].reshape(-1, 3)[:, :2]
+        self.sets = A, b = self.water.sets(guess)
+        params = replace(params, water_A=A, water_b=b, water_live=near(A, b, guess, self.cfg.land_reach))
+        water_s = time.perf_counter() - started
         states = {s.id: s.situation for s in situations}
         steady = self._solution is not None and states == self._states
-        started, cpu, solution = time.perf_counter(), time.process_time(), None
         for k_xi in self.cfg.steady_k_xi if steady else self.cfg.k_xi:
             if previous is not None and previous.max_slack <= self.cfg.slack_tolerance and not math.isinf(k_xi):
                 continue  # no slack in use: a larger K_ξ would find the same plan, go to the last step
@@ -117,8 +131,11 @@ class MidLevelMPC:
             if solution.seeds:
                 previous = solution
         assert solution is not None  # k_xi and steady_k_xi are never empty
+        if solution.success and outside(A, b, solution.eta[:, :2]) > PLAN_TOLERANCE_M + solution.ashore_m:
+            # the plan crossed a face left out: solved again with every face, from the plan
+            solution = self.ocp.solve(replace(params, water_live=None), math.inf, w, solution)
         # Wall time, and the CPU time that the shared cores' load does not inflate.
-        times = {"mid_s": time.perf_counter() - started, "mid_cpu_s": time.process_time() - cpu}
+        times = {"mid_s": time.perf_counter() - started, "mid_cpu_s": time.process_time() - cpu, "water_s": water_s}
         if not solution.success:
             status = plan_status(solution.return_status, solution.success)
             return PlanResult(

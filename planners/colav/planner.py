@@ -29,7 +29,7 @@ from shapely.geometry import MultiPolygon, Polygon
 
 from planners.colav.config import ColavConfig
 from planners.colav.midlevel import MidLevelMPC
-from planners.colav.reference import closest_time, relative_reference
+from planners.colav.reference import closest_time, relative_reference, translation
 from planners.colav.short_term import ShortTermLayer, Start
 from planners.colav.situation import SituationTracker, course_over_ground
 from planners.colav.types import ColavResult, Situation, TargetSituation, TargetTrack
@@ -39,10 +39,10 @@ from vessel.angles import wrap_angle
 
 class ColavPlanner:
     def __init__(self, cfg: ColavConfig = ColavConfig(), water: Polygon | MultiPolygon | None = None):
-        """water: where the vessel may go (HarbourMap.water), for the short-term layer; None: open water."""
+        """water: where the vessel may go (HarbourMap.water), for both layers; None: open water."""
         self.cfg = cfg
         self.tracker = SituationTracker(cfg.classifier)
-        self.mid = MidLevelMPC(cfg.mid)
+        self.mid = MidLevelMPC(cfg.mid, water)
         self.short = ShortTermLayer(cfg.short, cfg.safety_radius_m, water)
         self.trajectory: Trajectory | None = None
         self.situations: tuple[TargetSituation, ...] = ()
@@ -63,12 +63,13 @@ class ColavPlanner:
         self._short_at = now
         previous = self.situations
         self.situations = self.tracker.update(eta, nu, targets)
-        if not targets and on:
+        past_end = self._ended(nominal) and self._clear(True)
+        if (not targets or past_end) and on:
             self.trajectory = _shifted(nominal, now - self._match)
             return ColavResult(PlanStatus.EXACT, self.trajectory, self.situations, lag_s=lag, clear=True)
         mid, times = None, {}
         changed = [s.situation for s in previous] != [s.situation for s in self.situations]
-        if (
+        if not past_end and (
             self.mid.trajectory is None
             or changed
             or now >= self._mid_at + self.cfg.mid.replan_steps * self.cfg.mid.step_s
@@ -78,6 +79,8 @@ class ColavPlanner:
             mid = self.mid.plan(now, eta, nu, reference, self.situations, targets)
             times.update(mid.solve_times)
         plan = self.mid.trajectory if self.mid.trajectory is not None else _shifted(nominal, now - self._match)
+        if past_end:
+            plan = translation(now, eta, nominal.eta[-1], *self.cfg.leg_end)
         choice = self.short.choose(now, eta, self._start(now, eta, nu), plan, targets, self.situations)
         self.trajectory = choice.trajectory
         status = PlanStatus.EXACT if choice.clearance >= self.cfg.safety_radius_m else PlanStatus.APPROXIMATE
@@ -94,6 +97,15 @@ class ColavPlanner:
 
     def _clear(self, on_nominal: bool) -> bool:
         return on_nominal and all(s.situation is Situation.SAFE for s in self.situations)
+
+    def _ended(self, nominal: Trajectory) -> bool:
+        """The nominal's point nearest the vessel is within a mid-level step of its end: the leg is over
+        for the vessel. Once every target is safe, it moves straight to the leg's end pose (`translation`,
+        under the short-term layer's checks of water and targets), and within the rejoin tolerance of it
+        the encounter is over. The mid-level does not bring it there: from rest, facing away from its
+        reference, its NLP ran to its iteration limit at every solve, even with no target and no land
+        (tests.utils.colav's LEG_ENDS, issue 21)."""
+        return self._match >= nominal.t[-1] - self.cfg.mid.step_s
 
     def _on(self, nominal: Trajectory, eta: np.ndarray) -> bool:
         return float(np.hypot(*(nominal.sample(self._match).eta[:2] - eta[:2]))) <= self.cfg.rejoin_tolerance_m

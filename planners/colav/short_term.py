@@ -63,7 +63,7 @@ class Start:
 class ShortTermLayer:
     """`water`, if given, is where the vessel may go (e.g. HarbourMap.water); a candidate that leaves
     it, shrunk by cfg.land_margin, costs as much as a collision (the role of BC-MPC's static-obstacle
-    grid, Paper D §5; the mid-level knows no land, so this is the one guard against it)."""
+    grid, Paper D §5): the last line against land, behind the mid-level's sets of water."""
 
     def __init__(self, cfg: ShortTermConfig, safety_radius: float, water: Polygon | MultiPolygon | None = None):
         self.cfg, self.safety_radius = cfg, safety_radius

@@ -2,7 +2,8 @@
 
     encounter(p, v, p_o, v_o, cfg) -> Encounter      t_CPA, d_CPA (eqs. 9-10), t_crit (eq. 11)
     geometry(p, chi, target, t_cpa, cfg) -> Situation  Fig. 5's sectors
-    next_situation(state, geometry, encounter, cfg)  Fig. 4's state machine with eqs. (12)-(15)
+    next_situation(state, geometry, encounter, cfg)  Fig. 4's state machine with eqs. (12)-(15), and an
+                                                     emergency from every situation (issue 21)
     SituationTracker.update(eta, nu, targets)        the state of every target, kept between calls
 
 p, v are the ownship's position and velocity over ground (NED); a target moves at constant velocity.
@@ -71,24 +72,35 @@ def entry_em(e: Encounter, cfg: ClassifierConfig) -> bool:
     return e.t_crit < cfg.t_crit_em_enter and e.t_cpa > 0.0
 
 
+def dangerous(e: Encounter, cfg: ClassifierConfig) -> bool:
+    """Eq. (12) with the predicted closest approach inside the emergency distance d_em (issue 21)."""
+    return entry_em(e, cfg) and e.d_cpa < cfg.d_em
+
+
 def exit_em(e: Encounter, cfg: ClassifierConfig) -> bool:
     """Eq. (13)."""
     return e.t_crit >= cfg.t_crit_em_exit or e.t_cpa <= 0.0
 
 
 def next_situation(state: Situation, geometry_now: Situation, e: Encounter, cfg: ClassifierConfig) -> Situation:
-    """Fig. 4: every transition passes through SF, except that a stand-on target turns into an
-    emergency directly. Paper D routes SO -> EM through SF, which a give-way vessel that never acts
-    keeps from ever happening (its d_CPA stays small, so SO never exits); Rule 17's second part is
-    exactly this transition, and the paper's future work asks for it. From SF, EM needs a GW or HO
-    geometry (§4.2.2) and comes first (reference §2.4.4). The geometry is not re-checked in a state."""
+    """Fig. 4: every transition passes through SF, except that any situation turns into an emergency
+    directly. Paper D routes SO -> EM through SF, which a give-way vessel that never acts keeps from
+    ever happening (its d_CPA stays small, so SO never exits); Rule 17's second part is exactly this
+    transition, taken when the range is about to fall to d_crit (eq. 12). From HO, GW and OT, and from
+    SF in any geometry, a target whose CPA also falls inside the emergency distance is an emergency
+    too (`dangerous`: Paper D's future work, "transitions from HO/GW/OT to EM for dangerous or hostile
+    obstacles", and EM from an overtaking geometry, its limitation 3), whatever the ownship's own duty
+    is doing. From SF, Paper D's EM in a GW or HO geometry (§4.2.2) stays and comes first (reference
+    §2.4.4). The geometry is not re-checked in a state."""
     if state is Situation.SAFE:
         if geometry_now in (Situation.GIVE_WAY, Situation.HEAD_ON) and entry_em(e, cfg):
+            return Situation.EMERGENCY
+        if geometry_now is not Situation.SAFE and dangerous(e, cfg):
             return Situation.EMERGENCY
         return geometry_now if geometry_now is not Situation.SAFE and entry(e, cfg) else Situation.SAFE
     if state is Situation.EMERGENCY:
         return Situation.SAFE if exit_em(e, cfg) else state
-    if state.stands_on and entry_em(e, cfg):
+    if (state.stands_on and entry_em(e, cfg)) or dangerous(e, cfg):
         return Situation.EMERGENCY
     return Situation.SAFE if exit_(e, cfg) else state
 

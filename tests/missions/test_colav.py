@@ -25,6 +25,7 @@ from sim.ais import AisConfig
 from sim.config import SimConfig
 from tests.missions.conftest import open_harness
 from tests.utils.harness import V
+from tests.utils.planners import SPEED_M_S
 from tests.utils.waiting import wait_for
 from vessel.angles import wrap_angle
 
@@ -318,3 +319,48 @@ def test_overtaking_it_keeps_clear_and_finishes(overtaking):
     print(f"least distance {distance.min():.1f} m; ended {ahead[-1]:.1f} m ahead of it")
     assert distance.min() > SAFETY_RADIUS_M
     assert ahead[-1] > 0.0  # it did overtake
+
+
+ACROSS_START, ACROSS_WAYPOINT = (-40.0, 0.0, 0.0), (40.0, 0.0, 0.0)
+"""Across Ravnkloa's 100 m canal, north, berth to berth: a transit of 80 m."""
+
+
+@pytest.fixture(scope="module")
+def leg_end(ravnkloa):
+    """Issue 21: a boat going down the canal from the ownship's starboard crosses the leg's end as the
+    plan arrives there, so the encounter runs past the end of the leg. Before issue 21 the Transit
+    failed, "not done within 207 s", the vessel kept from its end pose by a mid-level that could not
+    stop."""
+    harness, bus, *rest = sail_into(
+        ravnkloa, ACROSS_START, ACROSS_WAYPOINT, d(-90.0), "gw", speed=1.0, meet_after_s=TARGET_AT_END_S
+    )
+    yield harness, *rest
+    harness.close()
+    bus.close()
+
+
+TARGET_AT_END_S = 90.0
+"""Past the stand-in plan's end (80 m straight at its mean 1 m/s, tests.utils.planners), so the target
+crosses where the plan ends, at rest."""
+
+
+def test_an_encounter_at_the_legs_end_ends_in_a_stop_not_a_circle_and_the_mission_finishes(leg_end):
+    harness, mission, traffic, situations, added_t = leg_end
+    print(*(f"{e.t:.1f} {e.message}" for e in harness.events if e.source == "missions"), sep="\n")
+    assert mission.state == "Finished", mission.error
+    assert "give_way" in {s.situation for m in situations for s in m.targets if s.id == track("gw")}
+    transit_t = next(h.entered_t for h in mission.history if h.state.startswith("Transit"))
+    over_t = next(e.t for e in harness.events if "the encounter is over" in e.message)
+    plan_s = math.dist(ACROSS_START[:2], ACROSS_WAYPOINT[:2]) / SPEED_M_S
+    print(f"the encounter was over {over_t - transit_t - plan_s:.0f} s after the plan's end")
+    assert over_t > transit_t + plan_s  # it ran past the leg's end
+    own, target = _own_and_target(harness, traffic, added_t)
+    print(f"least distance {np.hypot(*(own - target).T).min():.1f} m")
+    assert np.hypot(*(own - target).T).min() > SAFETY_RADIUS_M
+    psi = np.unwrap([n.psi for n in harness.navs if n.t >= mission.started_t])
+    turned = float(np.sum(np.abs(np.diff(psi))))
+    print(f"turned {np.degrees(turned):.0f} deg in all")
+    assert turned < d(180.0)  # a give-way turn and back, no circle
+    nav = harness.navs[-1]
+    assert math.hypot(nav.north - ACROSS_WAYPOINT[0], nav.east - ACROSS_WAYPOINT[1]) <= 1.0
+    assert harness.min_clearance_m(since_t=mission.started_t) > 0.0

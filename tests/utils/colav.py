@@ -1,10 +1,16 @@
 """Encounters at ferry scale in closed loop: ColavPlanner over the DP controller, allocation and the
 simulator plant at 10 Hz, against sim.traffic targets (which never give way unless scripted to).
 
-    Scenario(name, targets, duration_s)          own ship from [0, 0] northwards at NOMINAL_SPEED
+    Scenario(name, targets, duration_s, place, length_m)   own ship from [0, 0] northwards at NOMINAL_SPEED
+    Placement(map_id, origin, course)            where the scenario's frame lies in a harbour map
     on_collision_course(tid, t_e, relative_course_deg, speed, offset_m, turn) -> Target
-    SUITE                                        the parametric suite of issue 10
-    run(scenario) -> Run                         tracks, situations, solve times, time lost
+    SUITE                                        the parametric suite of issue 10, in open water
+    HARBOUR_SUITE                                the same encounters in Brattøra and Ravnkloa (issue 21)
+    LEG_ENDS                                     encounters still running when the nominal ends (issue 21)
+    run(scenario) -> Run                         tracks, situations, solve times, time lost, land clearance
+
+A placed scenario runs in the map's frame, its planner given the map's water; the Run is given back in
+the scenario's frame, so the evaluator reads it as an open-water one, with its least clearance to land.
 
 The targets follow Paper D's encounter template (reference §5.3): placed so that, at constant
 velocity, they would meet the nominal trajectory at t_e, optionally offset sideways; a scripted
@@ -14,13 +20,15 @@ velocity, they would meet the nominal trajectory at t_e, optionally offset sidew
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
+import shapely
 
 from control.allocation import allocate
 from control.config import LOOP_PERIOD_S
 from control.dp import DPController
+from maps import load_map
 from planners.colav import ColavConfig, ColavPlanner, Situation, TargetTrack
 from planners.colav.reference import kinematic_trajectory
 from planners.types import Trajectory
@@ -34,16 +42,55 @@ LEAD_S = 200.0
 """The nominal runs on this long past a scenario's end, so the reference never runs out."""
 
 
+STOPPING = 0.2
+"""m/s², how a nominal with an end slows to rest at it (the transit plan's planned acceleration)."""
+
+
+@dataclass(frozen=True)
+class Placement:
+    """The scenario's frame in a harbour map: its origin (north, east) and the direction (rad) of its north."""
+
+    map_id: str
+    origin: tuple[float, float]
+    course: float
+
+    def rotation(self) -> np.ndarray:
+        c, s = math.cos(self.course), math.sin(self.course)
+        return np.array([[c, -s], [s, c]])
+
+    def to_map(self, p: np.ndarray) -> np.ndarray:
+        return np.asarray(self.origin) + np.asarray(p, float) @ self.rotation().T
+
+    def from_map(self, p: np.ndarray) -> np.ndarray:
+        return (np.asarray(p, float) - np.asarray(self.origin)) @ self.rotation()
+
+    def target(self, t: Target) -> Target:
+        north, east = self.to_map(np.array([t.north, t.east]))
+        waypoints = tuple(tuple(float(x) for x in self.to_map(np.array(w))) for w in t.waypoints)
+        return replace(t, north=float(north), east=float(east), course=t.course + self.course, waypoints=waypoints)
+
+
 @dataclass(frozen=True)
 class Scenario:
     name: str
     targets: tuple[Target, ...]
     duration_s: float
+    place: Placement | None = None  # None: open water
+    length_m: float | None = None
+    """Where the nominal ends, at rest after slowing at STOPPING (a leg's end); None: it runs on."""
 
     def nominal(self) -> Trajectory:
         t = np.arange(0.0, self.duration_s + LEAD_S, 1.0)
         zero = np.zeros_like(t)
-        return kinematic_trajectory(t, NOMINAL_SPEED * t, zero, zero, zero + NOMINAL_SPEED, zero)
+        u = zero + NOMINAL_SPEED
+        if self.length_m is not None:
+            braking_m = NOMINAL_SPEED**2 / (2 * STOPPING)
+            brake_t = (self.length_m - braking_m) / NOMINAL_SPEED
+            t = np.append(t[t < brake_t + NOMINAL_SPEED / STOPPING], brake_t + NOMINAL_SPEED / STOPPING)
+            zero = np.zeros_like(t)  # a transit plan ends where it comes to rest
+            u = np.clip(NOMINAL_SPEED - STOPPING * (t - brake_t), 0.0, NOMINAL_SPEED)
+        north = np.concatenate([[0.0], np.cumsum(0.5 * (u[1:] + u[:-1]) * np.diff(t))])  # exact for u piecewise linear
+        return kinematic_trajectory(t, north, zero, zero, u, zero)
 
 
 def on_collision_course(
@@ -96,6 +143,57 @@ SUITE = (
     ),
 )
 
+PLACES = (
+    Placement("brattora", (74.5, -94.0), math.radians(-124.3)),  # out along the long reach, the breakwater to port
+    Placement("brattora", (-128.4, -391.4), math.radians(55.7)),  # in along it, the breakwater to starboard
+    Placement("ravnkloa", (-25.0, -200.0), math.pi / 2),  # east along the canal, its bank 25 m to starboard
+)
+"""Choice: stretches of the harbour maps long enough for an encounter, with land to one side."""
+
+
+def afloat(scenario: Scenario) -> bool:
+    """Every target of the placed scenario sails in its map's water for the scenario's whole duration."""
+    assert scenario.place is not None
+    water = load_map(scenario.place.map_id).water
+    for target in (scenario.place.target(t) for t in scenario.targets):
+        for _ in range(int(scenario.duration_s)):
+            if not shapely.contains_xy(water, target.north, target.east):
+                return False
+            target = advance(target, 1.0)
+    return True
+
+
+HARBOUR_SUITE = tuple(
+    placed
+    for place in PLACES
+    for scenario in SUITE
+    if afloat(
+        placed := replace(
+            scenario, name=f"{place.map_id} {math.degrees(place.course):.0f} deg: {scenario.name}", place=place
+        )
+    )
+)
+"""SUITE in each of PLACES, where its targets keep to water (a target crossing a 100 m canal from land is none)."""
+
+
+LEG_ENDS = (
+    Scenario(
+        "leg's end across Ravnkloa, crossing from starboard (give way)",
+        (on_collision_course("gw", 65.0, -90.0, 1.0),),
+        150.0,
+        Placement("ravnkloa", (-40.0, 0.0), 0.0),
+        80.0,
+    ),
+    Scenario(
+        "leg's end across Ravnkloa, crossing from port (stand on)",
+        (on_collision_course("so", 65.0, 90.0, 1.0),),
+        150.0,
+        Placement("ravnkloa", (-40.0, 0.0), 0.0),
+        80.0,
+    ),
+)
+"""Issue 21: encounters still running when the nominal has ended at rest, berth to berth across the canal."""
+
 
 @dataclass(frozen=True)
 class Run:
@@ -108,15 +206,26 @@ class Run:
     mid_solve_s: list[float]  # wall s per mid-level iteration (all its homotopy steps)
     mid_cpu_s: list[float]  # CPU s of the same
     mid_failures: int  # mid-level iterations that kept the previous plan
+    mid_solved: list[bool]  # per mid-level iteration: it converged (a plan), or failed and kept the last one
     time_lost_s: float
+    land_clearance_m: float  # the own ship's least centre distance to land or the map's boundary; inf in open water
 
 
 def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
-    plant, controller, planner, allocation = Plant(), DPController(), ColavPlanner(cfg), None
+    place = scenario.place
+    water = None if place is None else load_map(place.map_id).water
+    plant, controller, planner, allocation = Plant(), DPController(), ColavPlanner(cfg, water), None
     nominal = scenario.nominal()
-    state = SimState(eta=np.zeros(3), nu=np.array([NOMINAL_SPEED, 0.0, 0.0]))
-    traffic = list(scenario.targets)
-    ts, etas, nus, solves, cpu, failures = [], [], [], [], [], 0
+    start = np.zeros(3)
+    if place is not None:
+        north, east = place.to_map(nominal.eta[:, :2]).T
+        nominal = kinematic_trajectory(
+            nominal.t, north, east, nominal.eta[:, 2] + place.course, *nominal.nu[:, [0, 2]].T
+        )
+        start = nominal.eta[0]
+    state = SimState(eta=start, nu=np.array([NOMINAL_SPEED, 0.0, 0.0]))
+    traffic = list(scenario.targets) if place is None else [place.target(t) for t in scenario.targets]
+    ts, etas, nus, solves, cpu, failures, solved = [], [], [], [], [], 0, []
     tracks = {t.id: [] for t in traffic}
     situations = {t.id: [] for t in traffic}
     result = None
@@ -127,6 +236,7 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
             solves.append(result.mid.solve_times["mid_s"])
             cpu.append(result.mid.solve_times["mid_cpu_s"])
             failures += not result.mid
+            solved.append(bool(result.mid))
         ts.append(now)
         etas.append(state.eta)
         nus.append(state.nu)
@@ -140,15 +250,26 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         for _ in range(PLANT_STEPS):
             state = plant.step(state, cmd, (0.0, 0.0), LOOP_PERIOD_S / PLANT_STEPS)
         traffic = [advance(t, LOOP_PERIOD_S) for t in traffic]
+    eta = np.array(etas)
+    tracks_out = {i: np.array(v) for i, v in tracks.items()}
+    clearance = math.inf
+    if place is not None and water is not None:
+        clearance = float(np.min(shapely.distance(water.boundary, shapely.points(eta[:, :2]))))
+        eta = np.column_stack([place.from_map(eta[:, :2]), eta[:, 2] - place.course])
+        tracks_out = {
+            i: np.column_stack([place.from_map(v[:, :2]), v[:, 2] - place.course]) for i, v in tracks_out.items()
+        }
     return Run(
         scenario,
         np.array(ts),
-        np.array(etas),
+        eta,
         np.array(nus),
-        {i: np.array(v) for i, v in tracks.items()},
+        tracks_out,
         situations,
         solves,
         cpu,
         failures,
+        solved,
         result.lag_s,
+        clearance,
     )

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from planners.colav import ColavPlanner, Situation, TargetTrack
-from planners.colav.reference import closest_time, kinematic_trajectory, relative_reference
+from planners.colav import ColavConfig, ColavPlanner, Situation, TargetTrack
+from planners.colav.reference import closest_time, kinematic_trajectory, relative_reference, translation
 from planners.types import PlanStatus
 
 NU = np.array([1.5, 0.0, 0.0])
@@ -71,3 +71,18 @@ def test_a_report_is_brought_up_to_now_at_constant_velocity():
     assert (moved.north, moved.east, moved.course, moved.speed, moved.length) == pytest.approx(
         (10.0, 23.0, math.pi / 2, 2.0, 8.0)
     )
+
+
+def test_the_move_to_a_legs_end_goes_straight_there_within_its_limits_and_stops():
+    speed, acceleration = ColavConfig().leg_end
+    start, goal = np.array([10.0, 20.0, math.radians(170.0)]), np.array([0.0, 0.0, math.radians(-170.0)])
+    move = translation(5.0, start, goal, speed, acceleration)
+    assert move.t[0] == 5.0 and np.allclose(move.eta[0], start)
+    assert np.allclose(move.eta[-1, :2], goal[:2]) and math.isclose(move.eta[-1, 2], math.radians(190.0))  # short way
+    d = goal[:2] - start[:2]
+    off = move.eta[:, :2] - start[:2]
+    assert np.allclose(off[:, 0] * d[1] - off[:, 1] * d[0], 0.0, atol=1e-9)  # on the straight line
+    ground = np.hypot(*np.gradient(move.eta[:, :2], move.t, axis=0).T)
+    assert ground.max() <= speed + 1e-3 and np.all(np.abs(np.diff(ground) / np.diff(move.t)) <= acceleration + 0.05)
+    assert np.allclose(np.hypot(move.nu[:-1, 0], move.nu[:-1, 1]), ground[:-1], atol=1e-9)  # that motion, in the body
+    assert np.allclose(move.nu[-1], 0.0)

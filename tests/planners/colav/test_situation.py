@@ -79,19 +79,33 @@ def test_entry_needs_a_close_and_imminent_cpa_and_exit_has_hysteresis():
     assert next_situation(Situation.GIVE_WAY, Situation.SAFE, _at(CFG.d_cpa_exit, soon), CFG) is Situation.SAFE
 
 
-def test_emergency_enters_from_safe_only_in_a_crossing_or_head_on_geometry():
+def test_emergency_enters_from_safe_in_a_crossing_or_head_on_geometry_and_otherwise_when_dangerous():
     em_enter, em_exit = CFG.t_crit_em_enter, CFG.t_crit_em_exit
     critical = _at(0.0, 2 * em_exit, 0.95 * em_enter)
-    assert next_situation(Situation.SAFE, Situation.GIVE_WAY, critical, CFG) is Situation.EMERGENCY
-    assert next_situation(Situation.SAFE, Situation.HEAD_ON, critical, CFG) is Situation.EMERGENCY
-    assert next_situation(Situation.SAFE, Situation.OVERTAKING, critical, CFG) is Situation.OVERTAKING
-    assert next_situation(Situation.GIVE_WAY, Situation.GIVE_WAY, critical, CFG) is Situation.GIVE_WAY  # no GW -> EM
+    wide = _at(1.5 * CFG.d_em, 2 * em_exit, 0.95 * em_enter)  # the range falls to d_crit, the CPA outside d_em
+    assert next_situation(Situation.SAFE, Situation.GIVE_WAY, wide, CFG) is Situation.EMERGENCY  # Paper D's SF -> EM
+    assert next_situation(Situation.SAFE, Situation.HEAD_ON, wide, CFG) is Situation.EMERGENCY
+    assert next_situation(Situation.SAFE, Situation.OVERTAKING, wide, CFG) is Situation.OVERTAKING
+    assert next_situation(Situation.SAFE, Situation.OVERTAKING, critical, CFG) is Situation.EMERGENCY
+    assert next_situation(Situation.SAFE, Situation.SAFE, critical, CFG) is Situation.SAFE  # receding or parallel
     held = _at(0.0, 2 * em_exit, 0.5 * (em_enter + em_exit))
     assert next_situation(Situation.EMERGENCY, Situation.GIVE_WAY, held, CFG) is Situation.EMERGENCY
     assert (
         next_situation(Situation.EMERGENCY, Situation.GIVE_WAY, _at(0.0, 2 * em_exit, em_exit), CFG) is Situation.SAFE
     )
     assert next_situation(Situation.EMERGENCY, Situation.GIVE_WAY, _at(0.0, 0.0, 0.0), CFG) is Situation.SAFE
+
+
+@pytest.mark.parametrize("duty", [Situation.HEAD_ON, Situation.GIVE_WAY, Situation.OVERTAKING])
+def test_a_duty_whose_cpa_falls_inside_the_emergency_distance_becomes_an_emergency(duty):
+    """Issue 21 (Paper D's future work 2): HO, GW and OT turn into EM directly when the target comes
+    too close whatever the ownship does; a duty whose manoeuvre passes wider than d_em stays its own."""
+    critical = _at(0.5 * CFG.d_em, 10.0, 0.95 * CFG.t_crit_em_enter)
+    assert next_situation(duty, Situation.SAFE, critical, CFG) is Situation.EMERGENCY
+    wide = _at(1.5 * CFG.d_em, 10.0, 0.95 * CFG.t_crit_em_enter)
+    assert next_situation(duty, Situation.SAFE, wide, CFG) is duty
+    not_yet = _at(0.5 * CFG.d_em, 10.0, 2 * CFG.t_crit_em_exit)
+    assert next_situation(duty, Situation.SAFE, not_yet, CFG) is duty
 
 
 @pytest.mark.parametrize("stand_on", [Situation.STAND_ON, Situation.OVERTAKEN])
