@@ -37,7 +37,7 @@ def build(harbour: HarbourMap, step: str) -> None:
     if step == "docking":
         docking_ocp(DockingWeights(), Transcription())
     elif step == "colav":
-        colav_ocp(ColavConfig().mid)
+        colav_ocp(ColavConfig().mid, True)  # with land: a transit's ColavPlanner is given the map's water
     elif step == TRANSIT_TABLES:
         clearance_raster(harbour, map_clearance(harbour))
         nonholonomic_table()
