@@ -121,7 +121,7 @@ class Mission:
 
     @property
     def phase(self) -> str:
-        """The phase's name beneath any Hold: 'Transit1' while on Hold in it."""
+        """The phase's name beneath any Hold or WaitForTraffic: 'Transit1' while on Hold in it."""
         return next(name for name in self._active_names if name not in INTERRUPTIONS)
 
     @property
@@ -296,7 +296,11 @@ class Mission:
         ahead = phase.ahead(ctx) if phase is not None and self.running else None
         if phase is None or ahead is None:
             return
-        target = crossing(ctx.traffic, swept(ahead, config.LOOKOUT_MARGIN_M), config.LOOKOUT_HORIZON_S)
+        target = (  # with no traffic about, no footprint is built at 10 Hz
+            crossing(ctx.traffic, swept(ahead, config.LOOKOUT_MARGIN_M), config.LOOKOUT_HORIZON_S)
+            if ctx.traffic
+            else None
+        )
         if waiting is None:
             if target is not None:
                 self.waiting = Waiting(now, target.id, now, Setpoint.hold(ctx.eta))
