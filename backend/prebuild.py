@@ -8,24 +8,25 @@ docker-compose; the test suite's apps have it off unless a test turns it on).
         .close()
 
 Two sets, because plans run in two places: the mission runner's on threads of this process
-(missions.planning), the API's in the plan pool's worker (backend.plan_pool). This process's are
-built on a thread at PLAN_NICENESS (Linux gives each thread its own), so the vessel side and the event
-loop win the CPU; CasADi releases the GIL while it builds (the event loop's longest wait during a
-class's build was 13 ms). Each builder takes planners.symbolic's lock for one step, so a runner's plan
-asked for meanwhile waits for the step under way, and its transit planner counts that wait as build
-time, not against its deadline.
+(missions.planning), the API's in the plan pool's worker (backend.plan_pool, at PLAN_NICENESS). This
+process's are built on one thread, so on at most one core, at the process's own priority; CasADi
+releases the GIL while it builds (the event loop's longest wait during a class's build was 13 ms).
+Each builder takes planners.symbolic's lock for one step, so a runner's plan (a transit, a docking
+replan, a colav step) asked for meanwhile waits for the step under way, and its transit planner
+counts that wait as build time, not against its deadline. That is why this thread is not niced: a
+step built at low priority on a busy machine holds the lock for as long as the busy ones let it (a
+priority inversion), and a crossing's first plan waited minutes for it (the e2e tests' transit, with
+a browser and the simulator at x4 beside it).
 """
 
 from __future__ import annotations
 
 import functools
 import logging
-import os
 import threading
 import time
 
 from backend import plan_jobs
-from backend.core.config import PLAN_NICENESS
 from backend.plan_pool import PlanPool
 from maps import load_map
 from planners import prebuild as prebuilt
@@ -56,7 +57,6 @@ class Prebuild:
         self._stop.set()
 
     def _run(self) -> None:
-        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), os.getpriority(os.PRIO_PROCESS, 0) + PLAN_NICENESS)
         harbour, started = load_map(self.map_id), time.monotonic()
         for step in prebuilt.STEPS:
             if self._stop.is_set():
