@@ -78,6 +78,30 @@ class Backend:
         response.raise_for_status()
         return mission
 
+    def wait_for_mission(self, mission_id: str, state: str, timeout_s: float) -> dict:
+        """The mission once it is in `state`. Fails at once if it ends first, or after timeout_s, saying
+        where it is (`whereabouts`)."""
+        deadline = time.monotonic() + timeout_s
+        while (mission := self.api.get(f"/missions/{mission_id}").raise_for_status().json())["state"] != state:
+            ended = mission["state"] in ("Finished", "Failed", "SafeMode")
+            assert not ended and time.monotonic() < deadline, (
+                f"Mission {mission_id} not in {state} {'(it ended)' if ended else f'after {timeout_s} s'}: "
+                f"{self.whereabouts(mission)}"
+            )
+            time.sleep(0.1)
+        return mission
+
+    def whereabouts(self, mission: dict) -> str:
+        """A mission's state, error and history, with the newest events and active alarms: what a
+        failed wait shows of the backend."""
+        history = " -> ".join(f"{h['state']}@{h['entered_t']:.0f}" for h in mission["history"])
+        events = [f"{e['source']}: {e['message']}" for e in self.api.get("/events", params={"limit": 8}).json()]
+        alarms = [f"{a['key']} {a['state']}" for a in self.api.get("/alarms", params={"active": True}).json()]
+        return (
+            f"state {mission['state']}, error {mission['error']!r}; history {history}; "
+            f"newest events {events}; active alarms {alarms}."
+        )
+
     def map_id(self) -> str:
         """The harbour map the backend runs."""
         return self.api.get("/health").raise_for_status().json()["map"]

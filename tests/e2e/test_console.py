@@ -169,12 +169,7 @@ def test_waypoints_added_by_clicks_start_a_waypoint_mission_and_the_vessel_moves
     assert mission()["kind"] == "waypoints"
     expect(console.locator("#mode")).to_have_text("AUTO")
     # The first leg sailed: the mission moves on to the second, the vessel some 45 m from its start.
-    underway = wait_for(
-        lambda: (m := mission())["state"] in ("Transit2", "Failed") and m,
-        timeout_s=120,
-        what="the mission to reach its first waypoint",
-    )
-    assert underway["state"] != "Failed", underway["error"]
+    underway = backend.wait_for_mission(mission_id, "Transit2", timeout_s=120)
     assert "Transit1" in [entry["state"] for entry in underway["history"]]
     assert moved_m(backend, {"north": start[0], "east": start[1]}) > 30.0
     assert underway["metrics"]["distance_m"] > 30.0

@@ -19,7 +19,7 @@ def test_a_wind_above_the_limit_holds_the_transit_and_the_console_shows_it(conso
     url = f"/missions/{mission['id']}"
     resume = console.get_by_role("button", name="Resume")
     try:
-        wait_for(lambda: backend.api.get(url).json()["state"] == "Transit", timeout_s=240.0, what="the transit")
+        backend.wait_for_mission(mission["id"], "Transit", timeout_s=240.0)
         expect(resume).to_be_disabled()
         backend.api.put("/sim/wind", json={"speed": 11.0, "from_deg": 90.0}).raise_for_status()
         expect(console.locator(".outside .state[data-state=Hold]")).to_have_class(re.compile("active"), timeout=10_000)
