@@ -3,8 +3,9 @@
     python -m bench.colav
 
 Runs tests/utils/colav's suites in closed loop (ColavPlanner over the DP controller and the plant):
-the open-water one, then the same encounters in the harbour maps with the mid-level's sets of water
-(issue 21), then encounters still running at a leg's end. Per scenario it prints the least distance, the least
+the open-water one, the two- and three-target encounters (MULTI), then all of them in the harbour maps
+with the mid-level's sets of water (issue 21 item 5's set with MULTI), then encounters still running
+at a leg's end. Per scenario it prints the least distance, the least
 clearance to land, the situations detected per target, the evaluator's verdicts and the time lost
 against the nominal plan; per suite the mid-level iteration time (all its homotopy steps, and the
 sets of water) p50/p95/max over every solve of every scenario, wall and CPU. Paper D at its scale:
@@ -18,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from planners.colav import ColavConfig, Situation
-from tests.utils.colav import HARBOUR_SUITE, LEG_ENDS, SUITE, Scenario, run
+from tests.utils.colav import HARBOUR_SUITE, LEG_ENDS, MULTI, SUITE, Scenario, run
 from tests.utils.colreg_checks import evaluate
 
 SHORT = {
@@ -68,6 +69,7 @@ def suite(title: str, scenarios: tuple[Scenario, ...], cfg: ColavConfig) -> None
 def main() -> None:
     cfg = ColavConfig()
     suite("open water", SUITE, cfg)
+    suite("open water, two and three targets", MULTI, cfg)
     suite("harbours, with the mid-level's sets of water", HARBOUR_SUITE, cfg)
     suite("a leg's end", LEG_ENDS, cfg)
 

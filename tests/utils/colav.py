@@ -5,12 +5,15 @@ simulator plant at 10 Hz, against sim.traffic targets (which never give way unle
     Placement(map_id, origin, course)            where the scenario's frame lies in a harbour map
     on_collision_course(tid, t_e, relative_course_deg, speed, offset_m, turn) -> Target
     SUITE                                        the parametric suite of issue 10, in open water
-    HARBOUR_SUITE                                the same encounters in Brattøra and Ravnkloa (issue 21)
+    MULTI                                        two- and three-target encounters after Imazu (issue 21)
+    HARBOUR_SUITE                                SUITE and MULTI in Brattøra and Ravnkloa (issue 21)
+    ENCOUNTER_SET                                MULTI in open water and HARBOUR_SUITE (issue 21 item 5)
     LEG_ENDS                                     encounters still running when the nominal ends (issue 21)
-    run(scenario) -> Run                         tracks, situations, solve times, time lost, land clearance
+    run(scenario) -> Run                         tracks, situations, solve times, time lost, hull clearance
 
 A placed scenario runs in the map's frame, its planner given the map's water; the Run is given back in
-the scenario's frame, so the evaluator reads it as an open-water one, with its least clearance to land.
+the scenario's frame, so the evaluator reads it as an open-water one, with its hull's least clearance to
+land.
 
 The targets follow Paper D's encounter template (reference §5.3): placed so that, at constant
 velocity, they would meet the nominal trajectory at t_e, optionally offset sideways; a scripted
@@ -34,12 +37,16 @@ from planners.colav.reference import kinematic_trajectory
 from planners.types import Trajectory
 from sim.plant import Plant, SimState, ThrusterCmd
 from sim.traffic import Target, advance
+from vessel.footprint import footprint_ned
 
 NOMINAL_SPEED = 1.5
 """m/s, milliAmpere's transit speed (planners/transit config u_nom)."""
 PLANT_STEPS = 2
 LEAD_S = 200.0
 """The nominal runs on this long past a scenario's end, so the reference never runs out."""
+RUN_ON_S = 60.0
+"""Choice: how long a run goes on past its scenario's duration while an encounter is not over yet (a
+slow vessel overtaken takes a while to leave astern)."""
 
 
 STOPPING = 0.2
@@ -143,6 +150,70 @@ SUITE = (
     ),
 )
 
+MULTI = (
+    Scenario("crossing from the port bow at 45 deg (stand on)", (on_collision_course("so", 60.0, 135.0, 1.5),), 110.0),
+    Scenario(
+        "head-on + crossing from port",
+        (on_collision_course("ho", 60.0, 180.0, 1.5), on_collision_course("so", 70.0, 90.0, 1.5)),
+        140.0,
+    ),
+    Scenario(
+        "head-on + overtaking a slow vessel",
+        (on_collision_course("ho", 75.0, 180.0, 1.5), on_collision_course("ot", 60.0, 0.0, 0.5, offset_m=1.0)),
+        140.0,
+    ),
+    Scenario(
+        "overtaking at 0.7x our speed, 17 deg off our course",
+        (on_collision_course("ot", 70.0, 17.0, 1.05, offset_m=1.0),),
+        140.0,
+    ),
+    Scenario(
+        "three: head-on and two crossing from port, fine on the bow",
+        (
+            on_collision_course("ho", 60.0, 180.0, 1.5),
+            on_collision_course("so1", 65.0, 150.0, 1.5),
+            on_collision_course("so2", 75.0, 120.0, 1.5),
+        ),
+        140.0,
+    ),
+    Scenario(
+        "three: a slow vessel ahead and two crossing from port",
+        (
+            on_collision_course("ot", 70.0, 0.0, 0.5, offset_m=1.0),
+            on_collision_course("so1", 60.0, 90.0, 1.5),
+            on_collision_course("so2", 75.0, 120.0, 1.5),
+        ),
+        140.0,
+    ),
+    Scenario(
+        "three: from both bows and astern",
+        (
+            on_collision_course("gw", 60.0, -90.0, 1.5),
+            on_collision_course("so", 70.0, 90.0, 1.5),
+            on_collision_course("otn", 80.0, 0.0, 2.5),
+        ),
+        140.0,
+    ),
+    Scenario(
+        "two slow boats crossing, from starboard and from port",
+        (on_collision_course("gw", 60.0, -90.0, 0.3), on_collision_course("so", 70.0, 90.0, 0.3)),
+        140.0,
+    ),
+    Scenario(
+        "three: head-on, overtaking a slow vessel, and a slow boat crossing from port",
+        (
+            on_collision_course("ho", 75.0, 180.0, 1.5),
+            on_collision_course("ot", 60.0, 0.0, 0.5, offset_m=1.0),
+            on_collision_course("so", 70.0, 90.0, 0.3),
+        ),
+        140.0,
+    ),
+)
+"""Issue 21 item 5: multi-vessel encounters after Imazu's cases, scaled to the ferry (the targets at its
+speed unless said), with the geometries its report found too close: from the port bow at 45 deg, three
+targets fine on the bow, a slow vessel ahead among crossers, and a 17 deg overtaking; and slow boats
+crossing, as they can in a 100 m canal."""
+
 PLACES = (
     Placement("brattora", (74.5, -94.0), math.radians(-124.3)),  # out along the long reach, the breakwater to port
     Placement("brattora", (-128.4, -391.4), math.radians(55.7)),  # in along it, the breakwater to starboard
@@ -166,14 +237,18 @@ def afloat(scenario: Scenario) -> bool:
 HARBOUR_SUITE = tuple(
     placed
     for place in PLACES
-    for scenario in SUITE
+    for scenario in (*SUITE, *MULTI)
     if afloat(
         placed := replace(
             scenario, name=f"{place.map_id} {math.degrees(place.course):.0f} deg: {scenario.name}", place=place
         )
     )
 )
-"""SUITE in each of PLACES, where its targets keep to water (a target crossing a 100 m canal from land is none)."""
+"""SUITE and MULTI in each of PLACES, where their targets keep to water (a target crossing a 100 m canal
+from land is none)."""
+
+ENCOUNTER_SET = (*MULTI, *HARBOUR_SUITE)
+"""Issue 21 item 5's set: the multi-vessel encounters in open water, and everything in the harbours."""
 
 
 LEG_ENDS = (
@@ -208,7 +283,8 @@ class Run:
     mid_failures: int  # mid-level iterations that kept the previous plan
     mid_solved: list[bool]  # per mid-level iteration: it converged (a plan), or failed and kept the last one
     time_lost_s: float
-    land_clearance_m: float  # the own ship's least centre distance to land or the map's boundary; inf in open water
+    land_clearance_m: float  # the hull's least distance to land or the map's boundary (0: touching); inf in open water
+    clear: bool  # at the end the encounters are over and the vessel tracks its nominal again
 
 
 def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
@@ -229,7 +305,10 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
     tracks = {t.id: [] for t in traffic}
     situations = {t.id: [] for t in traffic}
     result = None
-    for k in range(int(round(scenario.duration_s / LOOP_PERIOD_S)) + 1):
+    steps, most = (int(round(d / LOOP_PERIOD_S)) + 1 for d in (scenario.duration_s, scenario.duration_s + RUN_ON_S))
+    for k in range(most):
+        if k >= steps and result is not None and result.clear:
+            break
         now = k * LOOP_PERIOD_S
         result = planner.step(now, state.eta, state.nu, nominal, tuple(TargetTrack.of(t) for t in traffic))
         if result.mid is not None:
@@ -254,7 +333,9 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
     tracks_out = {i: np.array(v) for i, v in tracks.items()}
     clearance = math.inf
     if place is not None and water is not None:
-        clearance = float(np.min(shapely.distance(water.boundary, shapely.points(eta[:, :2]))))
+        hulls = shapely.polygons(footprint_ned(*eta.T))
+        inside = shapely.contains(water, hulls)
+        clearance = float(np.min(np.where(inside, shapely.distance(water.boundary, hulls), 0.0)))
         eta = np.column_stack([place.from_map(eta[:, :2]), eta[:, 2] - place.course])
         tracks_out = {
             i: np.column_stack([place.from_map(v[:, :2]), v[:, 2] - place.course]) for i, v in tracks_out.items()
@@ -272,4 +353,5 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         solved,
         result.lag_s,
         clearance,
+        result.clear,
     )

@@ -1,8 +1,11 @@
 """The COLREGs evaluator of a closed-loop encounter run (issue 10; reference §5.4's acceptance checks).
 
     evaluate(run, cfg) -> Evaluation(min_distance, roles, verdicts, time_lost_s)
+    judged(scenario, picture, cfg) -> (Run, Evaluation)   run, drawn to `picture`, evaluated, verdicts printed
 
-Per run: no collision (least centre distance above the safety radius). Per target, by the role the
+Per run: no collision (least centre distance above the safety radius); in a harbour, no grounding (the
+hull never touches land); the encounters over by the run's end, the vessel back on its nominal. Per
+target, by the role the
 classifier gave it (its first state other than SF and EM):
     head-on     the first course change is to starboard; the target is on the port side at CPA (Rule 14)
     give-way    the first course change is to starboard; the ownship crosses the target's track astern
@@ -24,7 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from planners.colav import ColavConfig, Situation
-from tests.utils.colav import NOMINAL_SPEED, Run
+from tests.utils.colav import NOMINAL_SPEED, Run, Scenario, run
+from tests.utils.colav_drawing import draw_encounter
 
 COURSE_CHANGE_RAD = math.radians(5.0)
 """Choice: a course this far off the nominal one is a course change (the DP tracks within about 1 deg)."""
@@ -97,6 +101,20 @@ def evaluate(run: Run, cfg: ColavConfig = ColavConfig()) -> Evaluation:
             f"least distance {least:.1f} m against a safety radius of {cfg.safety_radius_m:.1f} m",
         )
     ]
+    if math.isfinite(run.land_clearance_m):
+        verdicts.append(
+            Verdict(
+                "all",
+                "no grounding",
+                run.land_clearance_m > 0.0,
+                f"hull {run.land_clearance_m:.1f} m off land at the least",
+            )
+        )
+    verdicts.append(
+        Verdict(
+            "all", "back on its plan", run.clear, "the encounters over" if run.clear else "still avoiding at the end"
+        )
+    )
     roles = {tid: sequence(states) for tid, states in run.situations.items()}
     chi, U = course(run), speed(run)
     for tid, states in run.situations.items():
@@ -211,3 +229,13 @@ def _observable(tid: str, chi: np.ndarray, U: np.ndarray, acting: np.ndarray) ->
         passed,
         f"course change {math.degrees(turn):.0f} deg, speed change {100 * slowed:.0f} %",
     )
+
+
+def judged(scenario: Scenario, picture: str, cfg: ColavConfig = ColavConfig()) -> tuple[Run, Evaluation]:
+    """The scenario run in closed loop, drawn to `picture` for a person, and evaluated; the verdicts printed."""
+    result = run(scenario, cfg)
+    draw_encounter(result, picture, cfg)
+    evaluation = evaluate(result, cfg)
+    for verdict in evaluation.verdicts:
+        print(verdict)
+    return result, evaluation

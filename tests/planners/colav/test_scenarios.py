@@ -12,8 +12,7 @@ import pytest
 from planners.colav import ColavConfig, Situation
 from planners.colav.config import ShortTermConfig
 from tests.utils.colav import SUITE, run
-from tests.utils.colav_drawing import draw_encounter
-from tests.utils.colreg_checks import evaluate
+from tests.utils.colreg_checks import evaluate, judged
 
 HO, GW, SO, OT, OTN, EM = (
     Situation.HEAD_ON,
@@ -53,11 +52,7 @@ CHECKS = {
 @pytest.mark.parametrize("scenario", SUITE, ids=[s.name for s in SUITE])
 def test_scenario_is_collision_free_and_colregs_compliant(scenario):
     cfg = ColavConfig()
-    result = run(scenario, cfg)
-    draw_encounter(result, f"/tmp/colav_{SUITE.index(scenario)}.png", cfg)
-    evaluation = evaluate(result, cfg)
-    for verdict in evaluation.verdicts:
-        print(verdict)
+    result, evaluation = judged(scenario, f"/tmp/colav_{SUITE.index(scenario)}.png", cfg)
     print(f"time lost {evaluation.time_lost_s:.1f} s; mid-level CPU p50 {np.median(result.mid_cpu_s):.3f} s")
     detected = {tid: [s for s in roles if s is not Situation.SAFE] for tid, roles in evaluation.roles.items()}
     assert detected == EXPECTED[scenario.name]
