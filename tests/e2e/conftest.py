@@ -11,6 +11,7 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, Page, sync_playwright
 
+from missions.mission import TERMINAL
 from tests.utils.network import free_port, loopback_endpoint
 from tests.utils.processes import ROOT, component
 from tests.utils.waiting import wait_for
@@ -83,7 +84,7 @@ class Backend:
         where it is (`whereabouts`)."""
         deadline = time.monotonic() + timeout_s
         while (mission := self.api.get(f"/missions/{mission_id}").raise_for_status().json())["state"] != state:
-            ended = mission["state"] in ("Finished", "Failed", "SafeMode")
+            ended = mission["state"] in TERMINAL
             assert not ended and time.monotonic() < deadline, (
                 f"Mission {mission_id} not in {state} {'(it ended)' if ended else f'after {timeout_s} s'}: "
                 f"{self.whereabouts(mission)}"

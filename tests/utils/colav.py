@@ -9,11 +9,11 @@ simulator plant at 10 Hz, against sim.traffic targets (which never give way unle
     HARBOUR_SUITE                                SUITE and MULTI in Brattøra and Ravnkloa (issue 21)
     ENCOUNTER_SET                                MULTI in open water and HARBOUR_SUITE (issue 21 item 5)
     LEG_ENDS                                     encounters still running when the nominal ends (issue 21)
-    run(scenario) -> Run                         tracks, situations, solve times, time lost, hull clearance
+    run(scenario) -> Run                         tracks, situations, solve times, time lost, land clearances
 
 A placed scenario runs in the map's frame, its planner given the map's water; the Run is given back in
-the scenario's frame, so the evaluator reads it as an open-water one, with its hull's least clearance to
-land.
+the scenario's frame, so the evaluator reads it as an open-water one, with its least clearances to land
+(the centre's and the hull's).
 
 The targets follow Paper D's encounter template (reference §5.3): placed so that, at constant
 velocity, they would meet the nominal trajectory at t_e, optionally offset sideways; a scripted
@@ -283,7 +283,8 @@ class Run:
     mid_failures: int  # mid-level iterations that kept the previous plan
     mid_solved: list[bool]  # per mid-level iteration: it converged (a plan), or failed and kept the last one
     time_lost_s: float
-    land_clearance_m: float  # the hull's least distance to land or the map's boundary (0: touching); inf in open water
+    land_clearance_m: float  # the own ship's least centre distance to land or the map's boundary; inf in open water
+    hull_clearance_m: float  # the hull's least distance to land or the map's boundary (0: touching); inf in open water
     clear: bool  # at the end the encounters are over and the vessel tracks its nominal again
 
 
@@ -331,11 +332,12 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         traffic = [advance(t, LOOP_PERIOD_S) for t in traffic]
     eta = np.array(etas)
     tracks_out = {i: np.array(v) for i, v in tracks.items()}
-    clearance = math.inf
+    clearance = hull_clearance = math.inf
     if place is not None and water is not None:
+        clearance = float(np.min(shapely.distance(water.boundary, shapely.points(eta[:, :2]))))
         hulls = shapely.polygons(footprint_ned(*eta.T))
         inside = shapely.contains(water, hulls)
-        clearance = float(np.min(np.where(inside, shapely.distance(water.boundary, hulls), 0.0)))
+        hull_clearance = float(np.min(np.where(inside, shapely.distance(water.boundary, hulls), 0.0)))
         eta = np.column_stack([place.from_map(eta[:, :2]), eta[:, 2] - place.course])
         tracks_out = {
             i: np.column_stack([place.from_map(v[:, :2]), v[:, 2] - place.course]) for i, v in tracks_out.items()
@@ -353,5 +355,6 @@ def run(scenario: Scenario, cfg: ColavConfig = ColavConfig()) -> Run:
         solved,
         result.lag_s,
         clearance,
+        hull_clearance,
         result.clear,
     )

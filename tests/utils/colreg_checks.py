@@ -101,13 +101,13 @@ def evaluate(run: Run, cfg: ColavConfig = ColavConfig()) -> Evaluation:
             f"least distance {least:.1f} m against a safety radius of {cfg.safety_radius_m:.1f} m",
         )
     ]
-    if math.isfinite(run.land_clearance_m):
+    if math.isfinite(run.hull_clearance_m):
         verdicts.append(
             Verdict(
                 "all",
                 "no grounding",
-                run.land_clearance_m > 0.0,
-                f"hull {run.land_clearance_m:.1f} m off land at the least",
+                run.hull_clearance_m > 0.0,
+                f"hull {run.hull_clearance_m:.1f} m off land at the least",
             )
         )
     verdicts.append(

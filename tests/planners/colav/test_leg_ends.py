@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from planners.colav import ColavConfig, Situation
+from planners.colav.config import LAND_MARGIN_M
 from tests.utils.colav import LEG_ENDS, run
 from tests.utils.colreg_checks import evaluate
 
@@ -35,4 +36,4 @@ def test_an_encounter_at_a_legs_end_ends_in_a_stop(scenario):
     # it may stop short of the target's track and let it pass ahead, which the evaluator's crossing
     # checks do not expect; what must hold is the distance to the target and to land
     assert evaluate(result, cfg).min_distance > cfg.safety_radius_m
-    assert result.land_clearance_m > 0.0  # the hull's: it never touches the bank
+    assert result.land_clearance_m > LAND_MARGIN_M
